@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.16)
+
+# One version, read from package.xml.
+file(READ "${CMAKE_CURRENT_LIST_DIR}/package.xml" _hamilton_package_xml)
+string(REGEX MATCH "<version>([0-9]+\\.[0-9]+\\.[0-9]+)</version>" _ "${_hamilton_package_xml}")
+if(NOT CMAKE_MATCH_1)
+  message(FATAL_ERROR "hamilton: no <version> in package.xml")
+endif()
+project(hamilton VERSION ${CMAKE_MATCH_1} LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(HAMILTON_IS_TOP_LEVEL ON)
+else()
+  set(HAMILTON_IS_TOP_LEVEL OFF)
+endif()
+
+option(HAMILTON_INSTALL "Generate the install target" ${HAMILTON_IS_TOP_LEVEL})
+option(HAMILTON_BUILD_EXAMPLES "Build the examples" ${HAMILTON_IS_TOP_LEVEL})
+option(HAMILTON_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" OFF)
+option(HAMILTON_WERROR "Treat warnings as errors on hamilton's own targets" OFF)
+
+find_package(Eigen3 REQUIRED NO_MODULE)  # unversioned: Eigen 5's version file rejects 3.x requests
+if(Eigen3_VERSION VERSION_LESS 3.3)
+  message(FATAL_ERROR "hamilton needs Eigen >= 3.3, found ${Eigen3_VERSION}")
+endif()
+
+# The library: headers only. Nothing but the include path, C++17 and Eigen reaches consumers.
+add_library(hamilton INTERFACE)
+add_library(hamilton::hamilton ALIAS hamilton)
+target_include_directories(hamilton INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include/hamilton>)
+target_compile_features(hamilton INTERFACE cxx_std_17)
+target_link_libraries(hamilton INTERFACE Eigen3::Eigen)
+
+# Warnings for hamilton's own tests, benchmarks and examples only (never on the INTERFACE target).
+include(cmake/HamiltonWarnings.cmake)
+
+if(HAMILTON_IS_TOP_LEVEL)
+  include(CTest)  # defines BUILD_TESTING (ON by default)
+endif()
+if(HAMILTON_IS_TOP_LEVEL AND BUILD_TESTING)
+  add_subdirectory(tests)
+endif()
+if(HAMILTON_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(HAMILTON_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(HAMILTON_INSTALL)
+  include(cmake/HamiltonInstall.cmake)
+endif()

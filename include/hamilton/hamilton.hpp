@@ -1,0 +1,7 @@
+#pragma once
+// hamilton: quaternions for robot code. Include this for everything.
+
+#include "hamilton/quaternion.hpp"
+#include "hamilton/quaternion_map.hpp"
+#include "hamilton/interop.hpp"
+#include "hamilton/io.hpp"

@@ -1,0 +1,358 @@
+#pragma once
+// The quaternion type and its algebra (lecture sections 2.8.1, 2.7.2, 2.7.3).
+//
+// Conventions (../DESIGN.md, README "Conventions"):
+//   * Hamilton algebra: i² = j² = k² = ijk = −1, hence ij = k, jk = i, ki = j.
+//   * Scalar first, w x y z, in memory and in every constructor:
+//     Quaternion<T>(w, x, y, z) is q = w + x i + y j + z k (the lecture's q₀ + q₁i + q₂j + q₃k).
+//   * Quaternion<T>(s, v) is the scalar–vector sum s + v⃗.
+//
+// One implementation of the algebra, QuaternionBase<Derived>, is shared by the owning
+// Quaternion<T> (four scalars by value) and QuaternionMap<T> (a view over caller memory,
+// quaternion_map.hpp). Every operation returns an owning Quaternion<T>.
+//
+// Bad input (README "Bad input"): nothing here branches or throws. Operations that divide by
+// the norm (normalized, inverse, operator/) return all-NaN for a zero quaternion and for any
+// non-finite component, so the problem propagates visibly instead of producing a plausible
+// wrong attitude. checked_normalized / checked_inverse return std::nullopt instead.
+// Squared norms overflow for |q| > sqrt(max()) (≈1.3e154 double, ≈1.8e19 float) and underflow
+// to zero for |q| < sqrt(min()); the checked variants report both.
+
+#include <cmath>
+#include <optional>
+#include <type_traits>
+
+#include <Eigen/Core>
+
+namespace hamilton {
+
+template <class T>
+class Quaternion;
+template <class T>
+class QuaternionMap;
+
+namespace detail {
+template <class Derived>
+struct QuaternionTraits;
+
+template <class T>
+struct QuaternionTraits<Quaternion<T>> {
+  using Scalar = T;
+  static constexpr bool kWritable = true;
+};
+
+template <class T>
+struct QuaternionTraits<QuaternionMap<T>> {
+  using Scalar = std::remove_const_t<T>;
+  static constexpr bool kWritable = !std::is_const_v<T>;
+};
+}  // namespace detail
+
+/// The algebra of a quaternion q = w + x i + y j + z k, written once for every storage.
+/// Derived provides data(): a pointer to four scalars in w x y z order.
+template <class Derived>
+class QuaternionBase {
+ public:
+  using Scalar = typename detail::QuaternionTraits<Derived>::Scalar;
+  /// The owning quaternion type that every operation returns.
+  using PlainObject = Quaternion<Scalar>;
+  static constexpr bool kWritable = detail::QuaternionTraits<Derived>::kWritable;
+
+  // --- Coefficients, w x y z -------------------------------------------------------------
+  constexpr const Scalar& w() const noexcept { return derived().data()[0]; }
+  constexpr const Scalar& x() const noexcept { return derived().data()[1]; }
+  constexpr const Scalar& y() const noexcept { return derived().data()[2]; }
+  constexpr const Scalar& z() const noexcept { return derived().data()[3]; }
+  constexpr decltype(auto) w() noexcept { return derived().data()[0]; }
+  constexpr decltype(auto) x() noexcept { return derived().data()[1]; }
+  constexpr decltype(auto) y() noexcept { return derived().data()[2]; }
+  constexpr decltype(auto) z() noexcept { return derived().data()[3]; }
+
+  /// The vector part q⃗ = (x, y, z) as an Eigen view (writable unless the storage is const).
+  Eigen::Map<const Eigen::Matrix<Scalar, 3, 1>> vec() const noexcept {
+    return Eigen::Map<const Eigen::Matrix<Scalar, 3, 1>>(derived().data() + 1);
+  }
+  auto vec() noexcept { return Eigen::Map<MaybeConst<Eigen::Matrix<Scalar, 3, 1>>>(derived().data() + 1); }
+
+  /// The four coefficients (w, x, y, z) as an Eigen view. Note: w first, unlike Eigen::Quaternion::coeffs().
+  Eigen::Map<const Eigen::Matrix<Scalar, 4, 1>> coeffs() const noexcept {
+    return Eigen::Map<const Eigen::Matrix<Scalar, 4, 1>>(derived().data());
+  }
+  auto coeffs() noexcept { return Eigen::Map<MaybeConst<Eigen::Matrix<Scalar, 4, 1>>>(derived().data()); }
+
+  // --- 2.7.3 Other quaternion operations ------------------------------------------------
+  /// p · q = p₀q₀ + p⃗ · q⃗, the Euclidean inner product of the coefficients.
+  template <class Other>
+  constexpr Scalar dot(const QuaternionBase<Other>& q) const noexcept {
+    static_assert(std::is_same_v<Scalar, typename Other::Scalar>, "hamilton: mixed scalar types; use cast<T>()");
+    return w() * q.w() + x() * q.x() + y() * q.y() + z() * q.z();
+  }
+
+  /// |q|² = q · q = q q*.
+  constexpr Scalar squared_norm() const noexcept { return dot(*this); }
+
+  /// |q| = sqrt(q · q). Overflows to +Inf for |q| > sqrt(numeric_limits<T>::max()).
+  Scalar norm() const noexcept {
+    using std::sqrt;
+    return sqrt(squared_norm());
+  }
+
+  /// q* = q₀ − q⃗.
+  constexpr PlainObject conjugate() const noexcept { return PlainObject(w(), -x(), -y(), -z()); }
+
+  /// q⁻¹ = q* / |q|², so that q q⁻¹ = q⁻¹ q = 1. For a unit quaternion prefer conjugate().
+  /// Zero or non-finite q: all-NaN (checked_inverse reports it).
+  constexpr PlainObject inverse() const noexcept {
+    const Scalar n2 = squared_norm();
+    return PlainObject(w() / n2, -x() / n2, -y() / n2, -z() / n2);
+  }
+
+  /// q / |q|. Zero or non-finite q: all-NaN (checked_normalized reports it).
+  PlainObject normalized() const noexcept {
+    const Scalar n = norm();
+    return PlainObject(w() / n, x() / n, y() / n, z() / n);
+  }
+
+  /// Normalises in place (same bad-input behaviour as normalized()).
+  void normalize() noexcept { derived() = normalized(); }
+
+  /// The same quaternion with another scalar type (static_cast of each coefficient).
+  template <class NewScalar>
+  constexpr Quaternion<NewScalar> cast() const noexcept {
+    return Quaternion<NewScalar>(static_cast<NewScalar>(w()), static_cast<NewScalar>(x()),
+                                 static_cast<NewScalar>(y()), static_cast<NewScalar>(z()));
+  }
+
+  /// Coefficient-wise closeness in Eigen's sense: |p − q| ≤ tol · min(|p|, |q|).
+  /// This compares quaternions, not rotations: q and −q are far apart here (see same_rotation).
+  template <class Other>
+  bool is_approx(const QuaternionBase<Other>& q,
+                 const Scalar& tol = Eigen::NumTraits<Scalar>::dummy_precision()) const noexcept {
+    using std::sqrt;
+    const PlainObject d(w() - q.w(), x() - q.x(), y() - q.y(), z() - q.z());
+    const Scalar n2p = squared_norm();
+    const Scalar n2q = q.squared_norm();
+    return d.squared_norm() <= tol * tol * (n2p < n2q ? n2p : n2q);
+  }
+
+  // --- In-place arithmetic (writable storage only) ----------------------------------------
+  template <class Other>
+  constexpr Derived& operator+=(const QuaternionBase<Other>& q) noexcept {
+    return derived() = PlainObject(w() + q.w(), x() + q.x(), y() + q.y(), z() + q.z());
+  }
+  template <class Other>
+  constexpr Derived& operator-=(const QuaternionBase<Other>& q) noexcept {
+    return derived() = PlainObject(w() - q.w(), x() - q.x(), y() - q.y(), z() - q.z());
+  }
+  /// q ← q p (right multiplication, the order of composition q_ac = q_ab ⊗ q_bc).
+  template <class Other>
+  constexpr Derived& operator*=(const QuaternionBase<Other>& p) noexcept;
+  constexpr Derived& operator*=(const Scalar& s) noexcept {
+    return derived() = PlainObject(w() * s, x() * s, y() * s, z() * s);
+  }
+  constexpr Derived& operator/=(const Scalar& s) noexcept {
+    return derived() = PlainObject(w() / s, x() / s, y() / s, z() / s);
+  }
+
+  constexpr const Derived& derived() const noexcept { return static_cast<const Derived&>(*this); }
+  constexpr Derived& derived() noexcept { return static_cast<Derived&>(*this); }
+
+ protected:
+  template <class M>
+  using MaybeConst = std::conditional_t<kWritable, M, const M>;
+
+  // Only Quaternion and QuaternionMap derive from this; copying the base alone is meaningless.
+  QuaternionBase() = default;
+  QuaternionBase(const QuaternionBase&) = default;
+  QuaternionBase& operator=(const QuaternionBase&) = default;
+  ~QuaternionBase() = default;
+};
+
+/// The owning quaternion q = w + x i + y j + z k. Four scalars, w first, no padding:
+/// sizeof(Quaternion<T>) == 4 * sizeof(T), trivially copyable when T is, never allocates.
+/// Not required to be a unit quaternion; functions that need one say so.
+template <class T>
+class Quaternion : public QuaternionBase<Quaternion<T>> {
+ public:
+  using Scalar = T;
+
+  /// The identity 1 + 0i + 0j + 0k (never uninitialised).
+  constexpr Quaternion() noexcept : c_{T(1), T(0), T(0), T(0)} {}
+
+  /// q = w + x i + y j + z k, scalar first.
+  constexpr Quaternion(const T& w, const T& x, const T& y, const T& z) noexcept : c_{w, x, y, z} {}
+
+  /// The scalar–vector sum q = s + v⃗ (v any Eigen 3-vector expression).
+  template <class VectorDerived>
+  Quaternion(const T& s, const Eigen::MatrixBase<VectorDerived>& v) noexcept
+      : c_{s, T(v.derived().coeff(0)), T(v.derived().coeff(1)), T(v.derived().coeff(2))} {
+    static_assert(VectorDerived::SizeAtCompileTime == 3, "hamilton: the vector part has 3 components");
+  }
+
+  /// Copies any quaternion of the same scalar, e.g. a QuaternionMap.
+  template <class Other>
+  constexpr Quaternion(const QuaternionBase<Other>& q) noexcept  // NOLINT(google-explicit-constructor)
+      : c_{q.w(), q.x(), q.y(), q.z()} {
+    static_assert(std::is_same_v<T, typename Other::Scalar>, "hamilton: mixed scalar types; use cast<T>()");
+  }
+
+  /// From an Eigen quaternion, reading it by name (Eigen stores x y z w). Explicit on purpose.
+  template <class EigenDerived>
+  explicit Quaternion(const Eigen::QuaternionBase<EigenDerived>& q) noexcept : c_{q.w(), q.x(), q.y(), q.z()} {}
+
+  /// The pure quaternion 0 + v⃗ that "quaternionizes" a vector (lecture 2.7.4).
+  template <class VectorDerived>
+  static Quaternion pure(const Eigen::MatrixBase<VectorDerived>& v) noexcept {
+    return Quaternion(T(0), v);
+  }
+  static constexpr Quaternion identity() noexcept { return Quaternion(); }
+  static constexpr Quaternion zero() noexcept { return Quaternion(T(0), T(0), T(0), T(0)); }
+  static constexpr Quaternion i() noexcept { return Quaternion(T(0), T(1), T(0), T(0)); }
+  static constexpr Quaternion j() noexcept { return Quaternion(T(0), T(0), T(1), T(0)); }
+  static constexpr Quaternion k() noexcept { return Quaternion(T(0), T(0), T(0), T(1)); }
+
+  constexpr T* data() noexcept { return c_; }
+  constexpr const T* data() const noexcept { return c_; }
+
+ private:
+  T c_[4];
+};
+
+template <class T>
+Quaternion(T, T, T, T) -> Quaternion<T>;
+
+// --- 2.7.2 Quaternion multiplication -----------------------------------------------------
+
+/// The Hamilton product. In the lecture's vector form, for p = p + p⃗ and q = q + q⃗,
+///   p q = p q − p⃗ · q⃗ + p q⃗ + q p⃗ + p⃗ × q⃗,
+/// which in components is
+///   w = p₀q₀ − p₁q₁ − p₂q₂ − p₃q₃
+///   x = p₀q₁ + p₁q₀ + p₂q₃ − p₃q₂
+///   y = p₀q₂ − p₁q₃ + p₂q₀ + p₃q₁
+///   z = p₀q₃ + p₁q₂ − p₂q₁ + p₃q₀.
+/// Associative, distributive, not commutative (p⃗ × q⃗ changes sign).
+template <class A, class B>
+constexpr typename A::PlainObject operator*(const QuaternionBase<A>& p, const QuaternionBase<B>& q) noexcept {
+  static_assert(std::is_same_v<typename A::Scalar, typename B::Scalar>, "hamilton: mixed scalar types; use cast<T>()");
+  return typename A::PlainObject(p.w() * q.w() - p.x() * q.x() - p.y() * q.y() - p.z() * q.z(),
+                                 p.w() * q.x() + p.x() * q.w() + p.y() * q.z() - p.z() * q.y(),
+                                 p.w() * q.y() - p.x() * q.z() + p.y() * q.w() + p.z() * q.x(),
+                                 p.w() * q.z() + p.x() * q.y() - p.y() * q.x() + p.z() * q.w());
+}
+
+template <class Derived>
+template <class Other>
+constexpr Derived& QuaternionBase<Derived>::operator*=(const QuaternionBase<Other>& p) noexcept {
+  return derived() = *this * p;
+}
+
+// --- Addition and scalar multiples (2.7.3) -----------------------------------------------
+
+template <class A, class B>
+constexpr typename A::PlainObject operator+(const QuaternionBase<A>& p, const QuaternionBase<B>& q) noexcept {
+  typename A::PlainObject r(p);
+  return r += q;
+}
+
+template <class A, class B>
+constexpr typename A::PlainObject operator-(const QuaternionBase<A>& p, const QuaternionBase<B>& q) noexcept {
+  typename A::PlainObject r(p);
+  return r -= q;
+}
+
+template <class A>
+constexpr typename A::PlainObject operator-(const QuaternionBase<A>& q) noexcept {
+  return typename A::PlainObject(-q.w(), -q.x(), -q.y(), -q.z());
+}
+
+template <class A>
+constexpr typename A::PlainObject operator*(const QuaternionBase<A>& q, const typename A::Scalar& s) noexcept {
+  typename A::PlainObject r(q);
+  return r *= s;
+}
+
+template <class A>
+constexpr typename A::PlainObject operator*(const typename A::Scalar& s, const QuaternionBase<A>& q) noexcept {
+  return q * s;
+}
+
+template <class A>
+constexpr typename A::PlainObject operator/(const QuaternionBase<A>& q, const typename A::Scalar& s) noexcept {
+  typename A::PlainObject r(q);
+  return r /= s;
+}
+
+// --- Division (2.7.3: "that's how you divide a vector by a vector") ----------------------
+
+/// Right division p / q = p q⁻¹ = p q* / |q|², so that (p / q) q = p.
+/// Zero or non-finite q: all-NaN.
+template <class A, class B>
+constexpr typename A::PlainObject operator/(const QuaternionBase<A>& p, const QuaternionBase<B>& q) noexcept {
+  return (p * q.conjugate()) / q.squared_norm();
+}
+
+/// Left division q⁻¹ p = q* p / |q|², so that q (left_divide(q, p)) = p.
+/// With unit attitudes, left_divide(q_na, q_nb) is the relative rotation q_ab.
+template <class A, class B>
+constexpr typename A::PlainObject left_divide(const QuaternionBase<A>& q, const QuaternionBase<B>& p) noexcept {
+  return (q.conjugate() * p) / q.squared_norm();
+}
+
+// --- Comparison ------------------------------------------------------------------------
+
+/// Exact coefficient equality (so q != −q, and NaN != NaN). For tolerances use is_approx,
+/// for rotations same_rotation.
+template <class A, class B>
+constexpr bool operator==(const QuaternionBase<A>& p, const QuaternionBase<B>& q) noexcept {
+  return p.w() == q.w() && p.x() == q.x() && p.y() == q.y() && p.z() == q.z();
+}
+
+template <class A, class B>
+constexpr bool operator!=(const QuaternionBase<A>& p, const QuaternionBase<B>& q) noexcept {
+  return !(p == q);
+}
+
+// --- Checks and checked variants --------------------------------------------------------
+
+/// True when all four coefficients are finite.
+template <class A>
+bool is_finite(const QuaternionBase<A>& q) noexcept {
+  using std::isfinite;
+  return isfinite(q.w()) && isfinite(q.x()) && isfinite(q.y()) && isfinite(q.z());
+}
+
+/// True when | |q|² − 1 | ≤ tol. Since |q|² − 1 ≈ 2(|q| − 1), tol bounds twice the norm error.
+template <class A>
+bool is_unit(const QuaternionBase<A>& q,
+             const typename A::Scalar& tol = Eigen::NumTraits<typename A::Scalar>::dummy_precision()) noexcept {
+  using std::abs;
+  using Scalar = typename A::Scalar;
+  return abs(q.squared_norm() - Scalar(1)) <= tol;
+}
+
+namespace detail {
+/// |q|² is a usable divisor: positive, normal (no underflow to denormal or zero), finite.
+template <class A>
+bool has_invertible_norm(const QuaternionBase<A>& q) noexcept {
+  using std::isfinite;
+  using Scalar = typename A::Scalar;
+  const Scalar n2 = q.squared_norm();
+  return isfinite(n2) && n2 >= std::numeric_limits<typename Eigen::NumTraits<Scalar>::Real>::min();
+}
+}  // namespace detail
+
+/// q / |q|, or std::nullopt when q is zero, non-finite, or its squared norm over/underflows.
+template <class A>
+std::optional<typename A::PlainObject> checked_normalized(const QuaternionBase<A>& q) noexcept {
+  if (!detail::has_invertible_norm(q)) return std::nullopt;
+  return q.normalized();
+}
+
+/// q⁻¹, or std::nullopt when q is zero, non-finite, or its squared norm over/underflows.
+template <class A>
+std::optional<typename A::PlainObject> checked_inverse(const QuaternionBase<A>& q) noexcept {
+  if (!detail::has_invertible_norm(q)) return std::nullopt;
+  return q.inverse();
+}
+
+}  // namespace hamilton

@@ -1,0 +1,90 @@
+#pragma once
+// Shared helpers for hamilton's tests: the scalar types under test, the seeded random inputs
+// (replayable: the seed is printed in every failure through SCOPED_TRACE and can be set with
+// the environment variable HAMILTON_TEST_SEED), and tolerances in units of epsilon.
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <limits>
+#include <random>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "hamilton/io.hpp"
+#include "hamilton/quaternion.hpp"
+
+namespace hamilton::test {
+
+using ScalarTypes = ::testing::Types<float, double, long double>;
+
+/// Number of random cases in a property test (the issues ask for ≥ 1e5).
+inline constexpr int kRandomCases = 100000;
+
+/// The fixed seed, overridable with HAMILTON_TEST_SEED to replay or explore.
+inline std::uint64_t test_seed() {
+  if (const char* s = std::getenv("HAMILTON_TEST_SEED")) return std::strtoull(s, nullptr, 0);
+  return 20261213u;
+}
+
+/// A generator seeded with test_seed(); use with SCOPED_TRACE(seed_trace()) so failures print it.
+inline std::mt19937_64 make_rng() { return std::mt19937_64(test_seed()); }
+inline std::string seed_trace() { return "HAMILTON_TEST_SEED=" + std::to_string(test_seed()); }
+
+template <class T>
+constexpr T eps() {
+  return std::numeric_limits<T>::epsilon();
+}
+
+/// k · ε of T: every tolerance in the tests is written this way, with k justified beside it.
+template <class T>
+constexpr T tol(double k) {
+  return static_cast<T>(k) * eps<T>();
+}
+
+/// A quaternion with independent N(0, 1) components (a general, non-unit quaternion).
+template <class T, class Rng>
+Quaternion<T> random_quaternion(Rng& rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  return Quaternion<double>(n(rng), n(rng), n(rng), n(rng)).template cast<T>();
+}
+
+/// A unit quaternion uniformly distributed on S³ (hence a uniformly distributed rotation):
+/// a normalised isotropic Gaussian 4-vector, normalised in long double before rounding to T.
+template <class T, class Rng>
+Quaternion<T> random_unit_quaternion(Rng& rng) {
+  std::normal_distribution<long double> n(0.0L, 1.0L);
+  Quaternion<long double> q;
+  do {
+    q = Quaternion<long double>(n(rng), n(rng), n(rng), n(rng));
+  } while (q.squared_norm() < 1e-6L);
+  return q.normalized().template cast<T>();
+}
+
+/// A vector with independent components uniform in [−scale, scale].
+template <class T, class Rng>
+Eigen::Matrix<T, 3, 1> random_vector(Rng& rng, double scale = 1.0) {
+  std::uniform_real_distribution<double> u(-scale, scale);
+  return Eigen::Vector3d(u(rng), u(rng), u(rng)).cast<T>();
+}
+
+/// A unit vector uniformly distributed on S², normalised in long double before rounding to T.
+template <class T, class Rng>
+Eigen::Matrix<T, 3, 1> random_unit_vector(Rng& rng) {
+  std::normal_distribution<long double> n(0.0L, 1.0L);
+  Eigen::Matrix<long double, 3, 1> v;
+  do {
+    v = Eigen::Matrix<long double, 3, 1>(n(rng), n(rng), n(rng));
+  } while (v.squaredNorm() < 1e-6L);
+  return v.normalized().cast<T>();
+}
+
+/// Largest coefficient-wise absolute difference.
+template <class A, class B>
+auto max_abs_diff(const QuaternionBase<A>& p, const QuaternionBase<B>& q) {
+  return (p.coeffs() - q.coeffs()).cwiseAbs().maxCoeff();
+}
+
+}  // namespace hamilton::test
