@@ -4,4 +4,5 @@
 #include "hamilton/quaternion.hpp"
 #include "hamilton/quaternion_map.hpp"
 #include "hamilton/interop.hpp"
+#include "hamilton/rotation.hpp"
 #include "hamilton/io.hpp"
