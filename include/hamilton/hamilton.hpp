@@ -5,4 +5,7 @@
 #include "hamilton/quaternion_map.hpp"
 #include "hamilton/interop.hpp"
 #include "hamilton/rotation.hpp"
+#include "hamilton/kinematics.hpp"
+#include "hamilton/coning.hpp"
+#include "hamilton/quaternion_loop.hpp"
 #include "hamilton/io.hpp"

@@ -1,0 +1,53 @@
+#pragma once
+// Coning compensation: rotation vectors from gyro delta-angle increments.
+//
+// A strapdown IMU delivers integrated increments Δθ_k = ∫ ω_b dt over each sample interval h.
+// Treating Δθ_k as the rotation vector of the interval is exact only when the rate's direction
+// is fixed; under coning (a rate vector that rotates) the body turns by the increments *and* by
+// the non-commuting part ½ ∫ α × ω dt (Bortz). The algorithms below estimate that term from the
+// increments themselves, so that φ fed to Jordan's exact step (quaternion_loop.hpp) is accurate.
+// Coefficients and drift rates (DESIGN.md; Ignagni 1990, "Optimal strapdown attitude integration
+// algorithms"), for a cone of half-angle β at rate Ω, update interval T = N h:
+//   no correction (φ = Δθ)                   ε = β² Ω (ΩT)²/12         [N = 1]
+//   one plus previous, φ_k = Δθ_k + (1/12) Δθ_{k−1} × Δθ_k      ε = β² Ω (Ωh)⁴/60
+//   two-sample,   φ = Δθ₁ + Δθ₂ + (2/3) Δθ₁ × Δθ₂               ε = β² Ω (ΩT)⁴/960
+//   three-sample, φ = ΣΔθ + (9/20 Δθ₁ + 27/20 Δθ₂) × Δθ₃         ε = β² Ω (ΩT)⁶/204120
+// (small-angle forms: β² stands for sin²β-order terms of the exact coning oracle.)
+// All are plain vector arithmetic; NaN and Inf propagate.
+
+#include <Eigen/Core>
+
+#include "hamilton/rotation.hpp"
+
+namespace hamilton {
+
+/// One plus previous: φ_k = Δθ_k + (1/12) Δθ_{k−1} × Δθ_k, one update per sample.
+/// For the first sample, pass a zero previous increment (a one-time start-up error, not drift).
+template <class PreviousDerived, class CurrentDerived>
+Vector3<typename CurrentDerived::Scalar> coning_one_plus_previous(
+    const Eigen::MatrixBase<PreviousDerived>& previous, const Eigen::MatrixBase<CurrentDerived>& current) noexcept {
+  using T = typename CurrentDerived::Scalar;
+  const Vector3<T> c = current;
+  return c + (T(1) / T(12)) * Vector3<T>(previous).cross(c);
+}
+
+/// Two-sample: φ = Δθ₁ + Δθ₂ + (2/3) Δθ₁ × Δθ₂, one update per two samples.
+template <class D1, class D2>
+Vector3<typename D1::Scalar> coning_two_sample(const Eigen::MatrixBase<D1>& first,
+                                               const Eigen::MatrixBase<D2>& second) noexcept {
+  using T = typename D1::Scalar;
+  const Vector3<T> a = first, b = second;
+  return a + b + (T(2) / T(3)) * a.cross(b);
+}
+
+/// Three-sample: φ = Δθ₁ + Δθ₂ + Δθ₃ + (9/20 Δθ₁ + 27/20 Δθ₂) × Δθ₃, one update per three samples.
+template <class D1, class D2, class D3>
+Vector3<typename D1::Scalar> coning_three_sample(const Eigen::MatrixBase<D1>& first,
+                                                 const Eigen::MatrixBase<D2>& second,
+                                                 const Eigen::MatrixBase<D3>& third) noexcept {
+  using T = typename D1::Scalar;
+  const Vector3<T> a = first, b = second, c = third;
+  return a + b + c + ((T(9) / T(20)) * a + (T(27) / T(20)) * b).cross(c);
+}
+
+}  // namespace hamilton

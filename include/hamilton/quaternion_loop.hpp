@@ -1,0 +1,222 @@
+#pragma once
+// The INS "quaternion loop" (lecture section 2.7.5): integrating q̇ = ½ q ⊗ ω_b at the gyro
+// rate, e.g. 10 kHz, for the attitude q_nb (body → navigation).
+//
+// Step functions (free, pure):
+//   integrate_first_order(q, ω_b, dt)   q + ½ q ⊗ ω_b dt: the lecture's 16·2 = 32-flop update. Its norm grows by
+//                                       θ²/8 per step (θ = |ω| dt) and its angle error is θ³/12 per step
+//                                       after normalisation, so it is always paired with a renormalisation.
+//   integrate_exponential(q, ω_b, dt)   q ⊗ exp(½ ω_b dt): Jordan's trick, the closed-form exponential of the
+//                                       lecture's 4×4 skew matrix. Exact for a rate constant over the step.
+//   integrate_exponential_nav(q, ω_n, dt)  exp(½ ω_n dt) ⊗ q, the same for navigation-frame rates.
+//   apply_rotation_vector(q, φ)         q ⊗ exp(½ φ) for a body rotation vector φ (e.g. coning-compensated).
+// The exponential exp(½ φ) = [cos(θ/2), (sin(θ/2)/θ) φ], θ = |φ|, is evaluated by an even polynomial in θ²
+// exact to the last bit for the step angles of a fast loop (detail/half_angle.hpp: no sqrt, no trig call),
+// and by sin/cos above it, so θ = 0 and θ > π are both exact.
+//
+// AttitudeLoop<T> owns the attitude, the previous gyro increment (for coning compensation) and the
+// renormalisation policy, and is fed one sample at a time.
+//
+// Bad input: nothing branches on the data or throws. A NaN or Inf rate or increment makes the attitude
+// NaN from that step on (it propagates; AttitudeLoop::healthy() reports it). A non-unit q is integrated as
+// given: every step is a product, so |q| is carried along; the renormalisation policy pulls it back to 1.
+
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "hamilton/coning.hpp"
+#include "hamilton/detail/half_angle.hpp"
+#include "hamilton/quaternion.hpp"
+#include "hamilton/rotation.hpp"
+
+namespace hamilton {
+
+namespace detail {
+/// exp(½ φ) for a rotation vector φ (rad), unit to within an ulp.
+template <class T>
+Quaternion<T> half_exponential(const Vector3<T>& phi) noexcept {
+  const HalfAngleTerms<T> t = half_angle_terms(phi.squaredNorm());
+  return Quaternion<T>(t.cos_half, t.sin_half_over_angle * phi);
+}
+}  // namespace detail
+
+/// q + ½ q ⊗ (0 + ω_b) dt: one first-order (Euler) step, no normalisation.
+template <class A, class VectorDerived>
+typename A::PlainObject integrate_first_order(const QuaternionBase<A>& q,
+                                              const Eigen::MatrixBase<VectorDerived>& omega_b,
+                                              const typename A::Scalar& dt) noexcept {
+  using T = typename A::Scalar;
+  // q ⊗ (0 + h⃗) written out without the products by the zero scalar: 3 + 12 multiplications, 12 additions.
+  const Vector3<T> h = (T(0.5) * dt) * omega_b;
+  return typename A::PlainObject(q.w() - (q.x() * h.x() + q.y() * h.y() + q.z() * h.z()),
+                                 q.x() + (q.w() * h.x() + q.y() * h.z() - q.z() * h.y()),
+                                 q.y() + (q.w() * h.y() - q.x() * h.z() + q.z() * h.x()),
+                                 q.z() + (q.w() * h.z() + q.x() * h.y() - q.y() * h.x()));
+}
+
+/// q ⊗ exp(½ ω_b dt): Jordan's closed-form step, exact for ω_b constant over dt.
+template <class A, class VectorDerived>
+typename A::PlainObject integrate_exponential(const QuaternionBase<A>& q,
+                                              const Eigen::MatrixBase<VectorDerived>& omega_b,
+                                              const typename A::Scalar& dt) noexcept {
+  using T = typename A::Scalar;
+  return q * detail::half_exponential<T>(dt * omega_b);
+}
+
+/// exp(½ ω_n dt) ⊗ q: the closed-form step for a navigation-frame rate constant over dt.
+template <class A, class VectorDerived>
+typename A::PlainObject integrate_exponential_nav(const QuaternionBase<A>& q,
+                                                  const Eigen::MatrixBase<VectorDerived>& omega_n,
+                                                  const typename A::Scalar& dt) noexcept {
+  using T = typename A::Scalar;
+  return detail::half_exponential<T>(dt * omega_n) * q;
+}
+
+/// q ⊗ exp(½ φ) for a body-frame rotation vector φ (rad) accumulated over the step.
+template <class A, class VectorDerived>
+typename A::PlainObject apply_rotation_vector(const QuaternionBase<A>& q,
+                                              const Eigen::MatrixBase<VectorDerived>& phi) noexcept {
+  using T = typename A::Scalar;
+  return q * detail::half_exponential<T>(phi);
+}
+
+// --- Renormalisation -----------------------------------------------------------------------
+
+enum class Renormalization : std::uint8_t {
+  none,         ///< never: |q| drifts (θ²/8 per step for first-order; rounding only for the exponential)
+  exact,        ///< q / |q| (a sqrt and a division)
+  first_order,  ///< q (3 − |q|²) / 2: one Newton step towards |q| = 1, no sqrt or division;
+                ///< leaves an error of order (|q|−1)², so it holds |q| at 1 to rounding when applied often
+};
+
+/// The default, a first-order correction every 8 updates, holds | |q| − 1 | at the rounding level
+/// in float and double at a fraction of a sqrt per update: without it the rounding of the
+/// products alone moves |q| by ~1e-9 per update in float (measured 0.014 after 1e7 updates),
+/// ~1e-17 in double.
+struct RenormalizationPolicy {
+  Renormalization method = Renormalization::first_order;
+  std::uint32_t every = 8;  ///< apply on every `every`-th update (0 is taken as 1)
+};
+
+/// The scalar g with |g q| ≈ 1: 1/|q| (exact), (3 − |q|²)/2 (first_order) or 1 (none).
+template <class A>
+typename A::Scalar renormalization_factor(const QuaternionBase<A>& q, Renormalization method) noexcept {
+  using T = typename A::Scalar;
+  switch (method) {
+    case Renormalization::exact:
+      return T(1) / q.norm();
+    case Renormalization::first_order:
+      return (T(3) - q.squared_norm()) * T(0.5);
+    case Renormalization::none:
+      break;
+  }
+  return T(1);
+}
+
+/// g q with g = renormalization_factor(q, method).
+template <class A>
+typename A::PlainObject renormalized(const QuaternionBase<A>& q, Renormalization method) noexcept {
+  return q * renormalization_factor(q, method);
+}
+
+// --- The loop object ------------------------------------------------------------------------
+
+/// The attitude q_nb integrated one gyro sample at a time. Each update_* call is one step of the
+/// quaternion loop followed by the renormalisation policy. Trivially copyable, no allocation.
+template <class T>
+class AttitudeLoop {
+ public:
+  explicit AttitudeLoop(const Quaternion<T>& q_nb = Quaternion<T>::identity(),
+                        RenormalizationPolicy policy = RenormalizationPolicy{}) noexcept
+      : q_(q_nb), policy_(policy) {
+    if (policy_.every == 0) policy_.every = 1;
+  }
+
+  /// Body rate ω_b (rad/s) held constant over dt (s): Jordan's exact step.
+  template <class VectorDerived>
+  void update_rate(const Eigen::MatrixBase<VectorDerived>& omega_b, const T& dt) noexcept {
+    step_body(detail::half_exponential<T>(dt * omega_b));
+  }
+
+  /// Navigation-frame rate ω_n (rad/s) held constant over dt: exp(½ ω_n dt) ⊗ q.
+  template <class VectorDerived>
+  void update_nav_rate(const Eigen::MatrixBase<VectorDerived>& omega_n, const T& dt) noexcept {
+    step_nav(detail::half_exponential<T>(dt * omega_n));
+  }
+
+  /// Body rate with the lecture's first-order step (pair it with a renormalisation policy).
+  template <class VectorDerived>
+  void update_rate_first_order(const Eigen::MatrixBase<VectorDerived>& omega_b, const T& dt) noexcept {
+    q_ = integrate_first_order(q_, omega_b, dt);
+    if (renormalization_due()) q_ = renormalized(q_, policy_.method);
+  }
+
+  /// One gyro delta-angle increment Δθ (rad), coning-compensated by "one plus previous"
+  /// (the first increment after construction or reset() has no previous one: zero is used).
+  template <class VectorDerived>
+  void update_increment(const Eigen::MatrixBase<VectorDerived>& delta_theta) noexcept {
+    const Vector3<T> current = delta_theta;
+    step_body(detail::half_exponential<T>(coning_one_plus_previous(previous_increment_, current)));
+    previous_increment_ = current;
+  }
+
+  /// Two consecutive increments, one two-sample coning-compensated update.
+  template <class D1, class D2>
+  void update_increments(const Eigen::MatrixBase<D1>& first, const Eigen::MatrixBase<D2>& second) noexcept {
+    step_body(detail::half_exponential<T>(coning_two_sample(first, second)));
+    previous_increment_ = second;
+  }
+
+  /// Three consecutive increments, one three-sample coning-compensated update.
+  template <class D1, class D2, class D3>
+  void update_increments(const Eigen::MatrixBase<D1>& first, const Eigen::MatrixBase<D2>& second,
+                         const Eigen::MatrixBase<D3>& third) noexcept {
+    step_body(detail::half_exponential<T>(coning_three_sample(first, second, third)));
+    previous_increment_ = third;
+  }
+
+  /// A body rotation vector φ (rad) computed by the caller (e.g. its own coning algorithm).
+  template <class VectorDerived>
+  void update_rotation_vector(const Eigen::MatrixBase<VectorDerived>& phi) noexcept {
+    step_body(detail::half_exponential<T>(phi));
+  }
+
+  /// Restarts from q_nb, forgetting the previous increment.
+  void reset(const Quaternion<T>& q_nb = Quaternion<T>::identity()) noexcept {
+    q_ = q_nb;
+    previous_increment_.setZero();
+    since_renormalization_ = 0;
+  }
+
+  const Quaternion<T>& attitude() const noexcept { return q_; }
+  const RenormalizationPolicy& policy() const noexcept { return policy_; }
+  /// False once the attitude holds a NaN or Inf (from bad input); reset() recovers.
+  bool healthy() const noexcept { return is_finite(q_); }
+
+ private:
+  // Renormalisation scales the (near-identity) step quaternion rather than the attitude:
+  // |q ⊗ g d| = g |q| |d|, the same norm correction, but the rounding of g d falls on d's
+  // scalar part (≈ 1, where it only changes the norm) instead of on every component of q,
+  // where a factor within an ulp of 1 rounds small and large components differently and
+  // turns the attitude by ~ε per step (measured: 1.5e-11 rad after 1e7 steps when scaling q,
+  // 5e-14 when scaling d, double, constant rate).
+  bool renormalization_due() noexcept {
+    if (++since_renormalization_ < policy_.every) return false;
+    since_renormalization_ = 0;
+    return true;
+  }
+  void step_body(const Quaternion<T>& d) noexcept {
+    q_ = renormalization_due() ? q_ * (d * renormalization_factor(q_, policy_.method)) : q_ * d;
+  }
+  void step_nav(const Quaternion<T>& d) noexcept {
+    q_ = renormalization_due() ? (d * renormalization_factor(q_, policy_.method)) * q_ : d * q_;
+  }
+
+  Quaternion<T> q_;
+  Vector3<T> previous_increment_ = Vector3<T>::Zero();
+  RenormalizationPolicy policy_;
+  std::uint32_t since_renormalization_ = 0;
+};
+
+}  // namespace hamilton
