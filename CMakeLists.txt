@@ -8,12 +8,15 @@ if(NOT CMAKE_MATCH_1)
 endif()
 project(hamilton VERSION ${CMAKE_MATCH_1} LANGUAGES CXX)
 
+# Like {fmt}: tests, examples and install rules only by default when hamilton is the top-level
+# project, never when a parent project pulls it in with add_subdirectory.
 if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set(HAMILTON_IS_TOP_LEVEL ON)
 else()
   set(HAMILTON_IS_TOP_LEVEL OFF)
 endif()
 
+option(HAMILTON_BUILD_TESTS "Build the tests (also needs BUILD_TESTING)" ${HAMILTON_IS_TOP_LEVEL})
 option(HAMILTON_INSTALL "Generate the install target" ${HAMILTON_IS_TOP_LEVEL})
 option(HAMILTON_BUILD_EXAMPLES "Build the examples" ${HAMILTON_IS_TOP_LEVEL})
 option(HAMILTON_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" OFF)
@@ -24,23 +27,34 @@ if(Eigen3_VERSION VERSION_LESS 3.3)
   message(FATAL_ERROR "hamilton needs Eigen >= 3.3, found ${Eigen3_VERSION}")
 endif()
 
+include(GNUInstallDirs)
+
 # The library: headers only. Nothing but the include path, C++17 and Eigen reaches consumers.
 add_library(hamilton INTERFACE)
 add_library(hamilton::hamilton ALIAS hamilton)
 target_include_directories(hamilton INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include/hamilton>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/hamilton>)
 target_compile_features(hamilton INTERFACE cxx_std_17)
 target_link_libraries(hamilton INTERFACE Eigen3::Eigen)
 
-# Warnings for hamilton's own tests, benchmarks and examples only (never on the INTERFACE target).
-include(cmake/HamiltonWarnings.cmake)
-
-if(HAMILTON_IS_TOP_LEVEL)
+if(HAMILTON_BUILD_TESTS)
   include(CTest)  # defines BUILD_TESTING (ON by default)
 endif()
-if(HAMILTON_IS_TOP_LEVEL AND BUILD_TESTING)
+set(_hamilton_tests OFF)
+if(HAMILTON_BUILD_TESTS AND BUILD_TESTING)
+  set(_hamilton_tests ON)
+endif()
+
+# Warnings for hamilton's own tests, benchmarks and examples only (never on the INTERFACE target).
+if(_hamilton_tests OR HAMILTON_BUILD_EXAMPLES OR HAMILTON_BUILD_BENCHMARKS)
+  include("${CMAKE_CURRENT_LIST_DIR}/cmake/HamiltonWarnings.cmake")
+endif()
+
+if(_hamilton_tests)
   add_subdirectory(tests)
+  # Code that must not compile (tests/consumer is kept out of colcon's crawl, not out of CMake).
+  add_subdirectory(tests/consumer/compile_fail)
 endif()
 if(HAMILTON_BUILD_EXAMPLES)
   add_subdirectory(examples)
@@ -49,5 +63,5 @@ if(HAMILTON_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
 if(HAMILTON_INSTALL)
-  include(cmake/HamiltonInstall.cmake)
+  include("${CMAKE_CURRENT_LIST_DIR}/cmake/HamiltonInstall.cmake")
 endif()

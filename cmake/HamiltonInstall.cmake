@@ -1,31 +1,43 @@
 # Install layout (ROS 2 overlay-safe): headers in include/hamilton/hamilton/..., with
 # include/hamilton on the consumers' include path, so a stale copy in an underlay's plain
 # include/ cannot shadow this one.
+#   <prefix>/include/hamilton/hamilton/*.hpp
+#   <prefix>/share/hamilton/cmake/hamilton{Config,ConfigVersion,Targets}.cmake
+#   <prefix>/share/pkgconfig/hamilton.pc
+#   <prefix>/share/hamilton/{package.xml,LICENSE}
+#   <prefix>/share/ament_index/resource_index/packages/hamilton
+# Header-only and architecture-independent, so everything but the headers lives in share/.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 set(HAMILTON_CMAKE_DIR "${CMAKE_INSTALL_DATADIR}/hamilton/cmake")
 
 install(TARGETS hamilton EXPORT hamiltonTargets)
-install(DIRECTORY include/hamilton DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/hamilton")
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/hamilton" DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/hamilton")
 install(EXPORT hamiltonTargets NAMESPACE hamilton:: DESTINATION "${HAMILTON_CMAKE_DIR}")
 
-configure_package_config_file(cmake/hamiltonConfig.cmake.in
-  "${CMAKE_CURRENT_BINARY_DIR}/hamiltonConfig.cmake"
+configure_package_config_file("${PROJECT_SOURCE_DIR}/cmake/hamiltonConfig.cmake.in"
+  "${PROJECT_BINARY_DIR}/hamiltonConfig.cmake"
   INSTALL_DESTINATION "${HAMILTON_CMAKE_DIR}")
-write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/hamiltonConfigVersion.cmake"
+write_basic_package_version_file("${PROJECT_BINARY_DIR}/hamiltonConfigVersion.cmake"
   COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
 install(FILES
-  "${CMAKE_CURRENT_BINARY_DIR}/hamiltonConfig.cmake"
-  "${CMAKE_CURRENT_BINARY_DIR}/hamiltonConfigVersion.cmake"
+  "${PROJECT_BINARY_DIR}/hamiltonConfig.cmake"
+  "${PROJECT_BINARY_DIR}/hamiltonConfigVersion.cmake"
   DESTINATION "${HAMILTON_CMAKE_DIR}")
 
-configure_file(cmake/hamilton.pc.in "${CMAKE_CURRENT_BINARY_DIR}/hamilton.pc" @ONLY)
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/hamilton.pc" DESTINATION "${CMAKE_INSTALL_DATADIR}/pkgconfig")
+# pkg-config: relocatable (prefix found from the .pc file's own folder), so `cmake --install
+# --prefix` anywhere gives a working file.
+set(HAMILTON_PC_DIR "${CMAKE_INSTALL_DATADIR}/pkgconfig")
+file(RELATIVE_PATH HAMILTON_PC_TO_PREFIX "${CMAKE_INSTALL_FULL_DATADIR}/pkgconfig" "${CMAKE_INSTALL_PREFIX}")
+file(RELATIVE_PATH HAMILTON_PC_INCLUDEDIR "${CMAKE_INSTALL_PREFIX}" "${CMAKE_INSTALL_FULL_INCLUDEDIR}")
+configure_file("${PROJECT_SOURCE_DIR}/cmake/hamilton.pc.in" "${PROJECT_BINARY_DIR}/hamilton.pc" @ONLY)
+install(FILES "${PROJECT_BINARY_DIR}/hamilton.pc" DESTINATION "${HAMILTON_PC_DIR}")
 
-install(FILES package.xml LICENSE DESTINATION "${CMAKE_INSTALL_DATADIR}/hamilton")
-# The ament index marker: makes `ros2 pkg prefix hamilton` and rosdep find the package.
-file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/ament_index_marker" "")
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/ament_index_marker"
+install(FILES "${PROJECT_SOURCE_DIR}/package.xml" "${PROJECT_SOURCE_DIR}/LICENSE"
+  DESTINATION "${CMAKE_INSTALL_DATADIR}/hamilton")
+# The ament index marker (an empty file): makes `ros2 pkg prefix hamilton` and rosdep find the package.
+file(WRITE "${PROJECT_BINARY_DIR}/ament_index_marker" "")
+install(FILES "${PROJECT_BINARY_DIR}/ament_index_marker"
   DESTINATION "${CMAKE_INSTALL_DATADIR}/ament_index/resource_index/packages"
   RENAME hamilton)

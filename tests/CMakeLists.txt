@@ -17,3 +17,6 @@ foreach(source IN LISTS hamilton_test_sources)
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# Every public header compiled alone (target hamilton_header_check).
+include("${PROJECT_SOURCE_DIR}/cmake/HamiltonHeaderCheck.cmake")

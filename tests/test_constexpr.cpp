@@ -1,5 +1,6 @@
 // Compile-time tests: the algebra that needs no sqrt is constexpr, and the type is a plain
 // value (trivially copyable, no padding). A failure here is a build failure.
+#include <cstring>
 #include <type_traits>
 
 #include "hamilton/quaternion.hpp"
@@ -60,6 +61,21 @@ static_assert(!std::is_convertible_v<double, Quaternion<double>>, "a scalar is n
 static_assert(std::is_convertible_v<QuaternionMap<double>, Quaternion<double>>, "a view converts to a value");
 static_assert(std::is_convertible_v<QuaternionMap<double>, QuaternionMap<const double>>);
 static_assert(!std::is_convertible_v<QuaternionMap<const double>, QuaternionMap<double>>);
+
+// A float product with inexact values, evaluated by the compiler (the scalar formula) ...
+constexpr Quaternion<float> kFloatP(0.1f, -0.7f, 0.3f, 1.9f), kFloatQ(-1.3f, 0.25f, 2.2f, -0.6f);
+constexpr Quaternion<float> kFloatPQ = kFloatP * kFloatQ;
+static_assert(kFloatPQ != Quaternion<float>::identity());
+
+TEST(Constexpr, CompileTimeAndRunTimeFloatProductsAgreeBitwise) {
+  // ... and at run time (the vector path for float where the compiler has it): the same bits.
+  volatile float source[8] = {0.1f, -0.7f, 0.3f, 1.9f, -1.3f, 0.25f, 2.2f, -0.6f};  // opaque to the optimiser
+  float c[8];
+  for (int i = 0; i < 8; ++i) c[i] = source[i];
+  const Quaternion<float> a(c[0], c[1], c[2], c[3]), b(c[4], c[5], c[6], c[7]);
+  const Quaternion<float> pq = a * b;
+  EXPECT_EQ(std::memcmp(pq.data(), kFloatPQ.data(), sizeof pq), 0) << pq << " vs " << kFloatPQ;
+}
 
 TEST(Constexpr, EvaluatedAtCompileTime) {
   // The static_asserts above are the test; this records that the file was built and run.

@@ -5,6 +5,8 @@
 #include "hamilton/quaternion_map.hpp"
 #include "hamilton/interop.hpp"
 #include "hamilton/rotation.hpp"
+#include "hamilton/exponential.hpp"
+#include "hamilton/interpolation.hpp"
 #include "hamilton/kinematics.hpp"
 #include "hamilton/coning.hpp"
 #include "hamilton/quaternion_loop.hpp"

@@ -12,13 +12,20 @@
 // quaternion_map.hpp). Every operation returns an owning Quaternion<T>.
 //
 // Bad input (README "Bad input"): nothing here branches or throws. Operations that divide by
-// the norm (normalized, inverse, operator/) return all-NaN for a zero quaternion and for any
-// non-finite component, so the problem propagates visibly instead of producing a plausible
-// wrong attitude. checked_normalized / checked_inverse return std::nullopt instead.
-// Squared norms overflow for |q| > sqrt(max()) (≈1.3e154 double, ≈1.8e19 float) and underflow
-// to zero for |q| < sqrt(min()); the checked variants report both.
+// the norm (normalized, inverse, operator/, left_divide) return all-NaN for a zero quaternion
+// and for a NaN component, so the problem propagates visibly instead of producing a plausible
+// wrong attitude. A ±Inf component makes normalized() and inverse() NaN at that component and
+// ±0 elsewhere (Inf/Inf and finite/Inf): not finite, and all-NaN after any product; dividing
+// by such a q gives all-NaN. checked_normalized / checked_inverse return std::nullopt instead.
+// Squared norms overflow for |q| > sqrt(max()) (≈1.3e154 double, ≈1.8e19 float) although every
+// component is finite: normalized() and inverse() then silently return ±0 in every component.
+// For |q| < sqrt(min()) (≈1.5e-154 double, ≈1.1e-19 float) |q|² is subnormal (inaccurate
+// results) or zero (±Inf/NaN). The checked variants report both ranges.
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <optional>
 #include <type_traits>
 
@@ -101,13 +108,15 @@ class QuaternionBase {
   constexpr PlainObject conjugate() const noexcept { return PlainObject(w(), -x(), -y(), -z()); }
 
   /// q⁻¹ = q* / |q|², so that q q⁻¹ = q⁻¹ q = 1. For a unit quaternion prefer conjugate().
-  /// Zero or non-finite q: all-NaN (checked_inverse reports it).
+  /// Zero or NaN q: all-NaN; ±Inf component: NaN there, ±0 elsewhere; |q|² overflowing: ±0
+  /// (checked_inverse reports all of these).
   constexpr PlainObject inverse() const noexcept {
     const Scalar n2 = squared_norm();
     return PlainObject(w() / n2, -x() / n2, -y() / n2, -z() / n2);
   }
 
-  /// q / |q|. Zero or non-finite q: all-NaN (checked_normalized reports it).
+  /// q / |q|. Zero or NaN q: all-NaN; ±Inf component: NaN there, ±0 elsewhere; |q|²
+  /// overflowing: ±0 (checked_normalized reports all of these).
   PlainObject normalized() const noexcept {
     const Scalar n = norm();
     return PlainObject(w() / n, x() / n, y() / n, z() / n);
@@ -223,6 +232,53 @@ Quaternion(T, T, T, T) -> Quaternion<T>;
 
 // --- 2.7.2 Quaternion multiplication -----------------------------------------------------
 
+// The float product, four lanes at a time, with GCC/Clang vector extensions (SSE on x86,
+// NEON on ARM). Neither compiler vectorises the scalar formula well for float (x86-64 -O3:
+// GCC 12 48 instructions, Clang 14 39; this form 25-26, Eigen's SSE product 19-23; ≈1.7x the
+// throughput), and the product is the inner operation of every attitude update. For double the
+// compilers' scalar code is already within 20% of Eigen's SSE2 product, and a two-lane version
+// gained nothing measurable. Written as the column form of the same formula,
+//   p q = p₀ (q₀, q₁, q₂, q₃) + p₁ (−q₁, q₀, −q₃, q₂) + p₂ (−q₂, q₃, q₀, −q₁) + p₃ (−q₃, −q₂, q₁, q₀),
+// summed left to right: a − b·c is a + b·(−c) exactly in IEEE arithmetic, so every lane rounds
+// exactly as the scalar formula does. Run time only (constant evaluation and every other scalar
+// take the formula). Define HAMILTON_NO_SIMD to disable.
+#if !defined(HAMILTON_NO_SIMD) && (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin) && \
+    (defined(__SSE2__) || defined(__ARM_NEON))
+#if __has_builtin(__builtin_is_constant_evaluated) && __has_builtin(__builtin_shufflevector)
+#define HAMILTON_SIMD_FLOAT_PRODUCT 1
+#endif
+#endif
+
+#if defined(HAMILTON_SIMD_FLOAT_PRODUCT)
+namespace detail {
+typedef float Float4 __attribute__((vector_size(16)));
+typedef std::uint32_t Uint4 __attribute__((vector_size(16)));
+
+/// v with the sign bits in `mask` flipped: exact negation of the selected lanes.
+inline Float4 flip_signs(Float4 v, Uint4 mask) noexcept {
+  Uint4 bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  bits ^= mask;
+  std::memcpy(&v, &bits, sizeof v);
+  return v;
+}
+
+/// p q for four floats at p and four at q (w x y z, any alignment).
+inline Quaternion<float> product_float4(const float* p, const float* q) noexcept {
+  constexpr std::uint32_t s = 0x80000000u;  // the sign bit
+  Float4 a;
+  std::memcpy(&a, q, sizeof a);
+  const Float4 b = flip_signs(__builtin_shufflevector(a, a, 1, 0, 3, 2), Uint4{s, 0, s, 0});  // (−q₁, q₀, −q₃, q₂)
+  const Float4 c = flip_signs(__builtin_shufflevector(a, a, 2, 3, 0, 1), Uint4{s, 0, 0, s});  // (−q₂, q₃, q₀, −q₁)
+  const Float4 d = flip_signs(__builtin_shufflevector(a, a, 3, 2, 1, 0), Uint4{s, s, 0, 0});  // (−q₃, −q₂, q₁, q₀)
+  const Float4 r = ((p[0] * a + p[1] * b) + p[2] * c) + p[3] * d;
+  Quaternion<float> out;
+  std::memcpy(out.data(), &r, sizeof r);
+  return out;
+}
+}  // namespace detail
+#endif
+
 /// The Hamilton product. In the lecture's vector form, for p = p + p⃗ and q = q + q⃗,
 ///   p q = p q − p⃗ · q⃗ + p q⃗ + q p⃗ + p⃗ × q⃗,
 /// which in components is
@@ -231,9 +287,17 @@ Quaternion(T, T, T, T) -> Quaternion<T>;
 ///   y = p₀q₂ − p₁q₃ + p₂q₀ + p₃q₁
 ///   z = p₀q₃ + p₁q₂ − p₂q₁ + p₃q₀.
 /// Associative, distributive, not commutative (p⃗ × q⃗ changes sign).
+/// Each component is summed left to right as written; for float, at run time, the four
+/// components are computed as four-lane vectors (detail::product_float4), with the same
+/// operations in the same order, so the result is bit for bit the one of the formula.
 template <class A, class B>
 constexpr typename A::PlainObject operator*(const QuaternionBase<A>& p, const QuaternionBase<B>& q) noexcept {
   static_assert(std::is_same_v<typename A::Scalar, typename B::Scalar>, "hamilton: mixed scalar types; use cast<T>()");
+#if defined(HAMILTON_SIMD_FLOAT_PRODUCT)
+  if constexpr (std::is_same_v<typename A::Scalar, float>) {
+    if (!__builtin_is_constant_evaluated()) return detail::product_float4(&p.w(), &q.w());
+  }
+#endif
   return typename A::PlainObject(p.w() * q.w() - p.x() * q.x() - p.y() * q.y() - p.z() * q.z(),
                                  p.w() * q.x() + p.x() * q.w() + p.y() * q.z() - p.z() * q.y(),
                                  p.w() * q.y() - p.x() * q.z() + p.y() * q.w() + p.z() * q.x(),
@@ -332,12 +396,19 @@ bool is_unit(const QuaternionBase<A>& q,
 
 namespace detail {
 /// |q|² is a usable divisor: positive, normal (no underflow to denormal or zero), finite.
+/// A scalar without a std::numeric_limits specialisation (whose min() would be a
+/// value-initialised 0) gets the weaker test: finite and positive.
 template <class A>
 bool has_invertible_norm(const QuaternionBase<A>& q) noexcept {
   using std::isfinite;
   using Scalar = typename A::Scalar;
+  using Real = typename Eigen::NumTraits<Scalar>::Real;
   const Scalar n2 = q.squared_norm();
-  return isfinite(n2) && n2 >= std::numeric_limits<typename Eigen::NumTraits<Scalar>::Real>::min();
+  if constexpr (std::numeric_limits<Real>::is_specialized) {
+    return isfinite(n2) && n2 >= std::numeric_limits<Real>::min();
+  } else {
+    return isfinite(n2) && n2 > Scalar(0);
+  }
 }
 }  // namespace detail
 

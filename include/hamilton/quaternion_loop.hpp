@@ -33,11 +33,39 @@
 namespace hamilton {
 
 namespace detail {
-/// exp(½ φ) for a rotation vector φ (rad), unit to within an ulp.
+/// exp(½ φ) for a rotation vector φ (rad), unit to within an ulp. Declared `inline` so that
+/// g++ inlines it with the limits of an inline function: as a plain template it was sometimes
+/// called out of line from the loop, with φ passed through memory (measured 2.6x slower float
+/// coning updates in bench_quaternion_loop).
 template <class T>
-Quaternion<T> half_exponential(const Vector3<T>& phi) noexcept {
+inline Quaternion<T> half_exponential(const Vector3<T>& phi) noexcept {
   const HalfAngleTerms<T> t = half_angle_terms(phi.squaredNorm());
   return Quaternion<T>(t.cos_half, t.sin_half_over_angle * phi);
+}
+
+/// q ⊗ d for a step d near the identity: the Hamilton product with each component associated
+/// as q_i d_w + (the three small terms), so that the step's increment is formed first and
+/// rounded into q once, where operator* (p₀q₁ + p₁q₀ + p₂q₃ − p₃q₂, left to right) adds the
+/// small terms one by one to the large one and rounds at the scale of q three times. Same 16
+/// multiplications and 12 additions. For a constant rate the rounding pattern repeats with the
+/// motion and accumulates instead of averaging out; measured over 1e7 steps at 10 kHz, |ω| =
+/// 1.06 rad/s, default policy: float 1.0e-2 rad with operator*, 1.5e-3 rad with this order (the
+/// first-order step's own order, integrate_first_order); double 3e-13 rad either way.
+template <class A, class T>
+Quaternion<T> multiply_step(const QuaternionBase<A>& q, const Quaternion<T>& d) noexcept {
+  return Quaternion<T>(q.w() * d.w() - (q.x() * d.x() + q.y() * d.y() + q.z() * d.z()),
+                       q.x() * d.w() + (q.w() * d.x() + q.y() * d.z() - q.z() * d.y()),
+                       q.y() * d.w() + (q.w() * d.y() - q.x() * d.z() + q.z() * d.x()),
+                       q.z() * d.w() + (q.w() * d.z() + q.x() * d.y() - q.y() * d.x()));
+}
+
+/// d ⊗ q for a step d near the identity (navigation-frame steps), associated as multiply_step.
+template <class T, class A>
+Quaternion<T> multiply_step_nav(const Quaternion<T>& d, const QuaternionBase<A>& q) noexcept {
+  return Quaternion<T>(d.w() * q.w() - (d.x() * q.x() + d.y() * q.y() + d.z() * q.z()),
+                       d.w() * q.x() + (d.x() * q.w() + d.y() * q.z() - d.z() * q.y()),
+                       d.w() * q.y() + (d.y() * q.w() - d.x() * q.z() + d.z() * q.x()),
+                       d.w() * q.z() + (d.z() * q.w() + d.x() * q.y() - d.y() * q.x()));
 }
 }  // namespace detail
 
@@ -61,7 +89,7 @@ typename A::PlainObject integrate_exponential(const QuaternionBase<A>& q,
                                               const Eigen::MatrixBase<VectorDerived>& omega_b,
                                               const typename A::Scalar& dt) noexcept {
   using T = typename A::Scalar;
-  return q * detail::half_exponential<T>(dt * omega_b);
+  return detail::multiply_step(q, detail::half_exponential<T>(dt * omega_b));
 }
 
 /// exp(½ ω_n dt) ⊗ q: the closed-form step for a navigation-frame rate constant over dt.
@@ -70,7 +98,7 @@ typename A::PlainObject integrate_exponential_nav(const QuaternionBase<A>& q,
                                                   const Eigen::MatrixBase<VectorDerived>& omega_n,
                                                   const typename A::Scalar& dt) noexcept {
   using T = typename A::Scalar;
-  return detail::half_exponential<T>(dt * omega_n) * q;
+  return detail::multiply_step_nav(detail::half_exponential<T>(dt * omega_n), q);
 }
 
 /// q ⊗ exp(½ φ) for a body-frame rotation vector φ (rad) accumulated over the step.
@@ -78,22 +106,28 @@ template <class A, class VectorDerived>
 typename A::PlainObject apply_rotation_vector(const QuaternionBase<A>& q,
                                               const Eigen::MatrixBase<VectorDerived>& phi) noexcept {
   using T = typename A::Scalar;
-  return q * detail::half_exponential<T>(phi);
+  return detail::multiply_step(q, detail::half_exponential<T>(phi));
 }
 
 // --- Renormalisation -----------------------------------------------------------------------
 
 enum class Renormalization : std::uint8_t {
-  none,         ///< never: |q| drifts (θ²/8 per step for first-order; rounding only for the exponential)
+  none,         ///< never: |q| drifts, θ²/8 per step for first-order; for the exponential by |d| − 1, the
+                ///< rounding of the step d, which is systematic for a steady rate (double: −6e-18 per
+                ///< step, 6e-11 after 1e7 steps at 1 rad/s, 10 kHz). In float cos(θ/2) rounds to exactly 1
+                ///< for θ < 4.9e-4 rad (θ²/8 < ε/4), so d = 1 + φ/2 and |q| grows θ²/8 per step as for
+                ///< first-order (measured 1.42e-2 after those 1e7 steps)
   exact,        ///< q / |q| (a sqrt and a division)
   first_order,  ///< q (3 − |q|²) / 2: one Newton step towards |q| = 1, no sqrt or division;
                 ///< leaves an error of order (|q|−1)², so it holds |q| at 1 to rounding when applied often
 };
 
 /// The default, a first-order correction every 8 updates, holds | |q| − 1 | at the rounding level
-/// in float and double at a fraction of a sqrt per update: without it the rounding of the
-/// products alone moves |q| by ~1e-9 per update in float (measured 0.014 after 1e7 updates),
-/// ~1e-17 in double.
+/// in float and double at a fraction of a sqrt per update (max over 1e7 steps at 1.06 rad/s,
+/// 10 kHz: 3.3e-7 float, 7.8e-16 double, for the exponential loop; 3.0e-7 and 9.9e-9 for the
+/// first-order loop, whose norm grows θ²/8 per step between corrections). Without it |q| drifts
+/// (see Renormalization::none). Every policy's measured drift: test_quaternion_loop.cpp and the
+/// README.
 struct RenormalizationPolicy {
   Renormalization method = Renormalization::first_order;
   std::uint32_t every = 8;  ///< apply on every `every`-th update (0 is taken as 1)
@@ -123,7 +157,8 @@ typename A::PlainObject renormalized(const QuaternionBase<A>& q, Renormalization
 // --- The loop object ------------------------------------------------------------------------
 
 /// The attitude q_nb integrated one gyro sample at a time. Each update_* call is one step of the
-/// quaternion loop followed by the renormalisation policy. Trivially copyable, no allocation.
+/// quaternion loop followed by the renormalisation policy. Trivially copyable (for float and
+/// double), no allocation.
 template <class T>
 class AttitudeLoop {
  public:
@@ -156,16 +191,16 @@ class AttitudeLoop {
   /// (the first increment after construction or reset() has no previous one: zero is used).
   template <class VectorDerived>
   void update_increment(const Eigen::MatrixBase<VectorDerived>& delta_theta) noexcept {
-    const Vector3<T> current = delta_theta;
-    step_body(detail::half_exponential<T>(coning_one_plus_previous(previous_increment_, current)));
-    previous_increment_ = current;
+    // delta_theta is used in place, not copied (see coning.hpp: a local copy costs a stall in g++).
+    step_body(detail::half_exponential<T>(coning_one_plus_previous(previous_increment(), delta_theta)));
+    set_previous_increment(delta_theta);
   }
 
   /// Two consecutive increments, one two-sample coning-compensated update.
   template <class D1, class D2>
   void update_increments(const Eigen::MatrixBase<D1>& first, const Eigen::MatrixBase<D2>& second) noexcept {
     step_body(detail::half_exponential<T>(coning_two_sample(first, second)));
-    previous_increment_ = second;
+    set_previous_increment(second);
   }
 
   /// Three consecutive increments, one three-sample coning-compensated update.
@@ -173,7 +208,7 @@ class AttitudeLoop {
   void update_increments(const Eigen::MatrixBase<D1>& first, const Eigen::MatrixBase<D2>& second,
                          const Eigen::MatrixBase<D3>& third) noexcept {
     step_body(detail::half_exponential<T>(coning_three_sample(first, second, third)));
-    previous_increment_ = third;
+    set_previous_increment(third);
   }
 
   /// A body rotation vector φ (rad) computed by the caller (e.g. its own coning algorithm).
@@ -185,7 +220,7 @@ class AttitudeLoop {
   /// Restarts from q_nb, forgetting the previous increment.
   void reset(const Quaternion<T>& q_nb = Quaternion<T>::identity()) noexcept {
     q_ = q_nb;
-    previous_increment_.setZero();
+    set_previous_increment(Vector3<T>::Zero());
     since_renormalization_ = 0;
   }
 
@@ -207,14 +242,24 @@ class AttitudeLoop {
     return true;
   }
   void step_body(const Quaternion<T>& d) noexcept {
-    q_ = renormalization_due() ? q_ * (d * renormalization_factor(q_, policy_.method)) : q_ * d;
+    q_ = detail::multiply_step(q_, renormalization_due() ? d * renormalization_factor(q_, policy_.method) : d);
   }
   void step_nav(const Quaternion<T>& d) noexcept {
-    q_ = renormalization_due() ? (d * renormalization_factor(q_, policy_.method)) * q_ : d * q_;
+    q_ = detail::multiply_step_nav(renormalization_due() ? d * renormalization_factor(q_, policy_.method) : d, q_);
+  }
+
+  // The previous increment is kept as three scalars viewed through a Map, not as a Vector3:
+  // Eigen's matrices have a user-provided copy constructor, which would make the loop not
+  // trivially copyable (the state could not be memcpy'd, e.g. into a telemetry or shared buffer).
+  Eigen::Map<const Vector3<T>> previous_increment() const noexcept { return Eigen::Map<const Vector3<T>>(previous_); }
+  template <class VectorDerived>
+  void set_previous_increment(const Eigen::MatrixBase<VectorDerived>& v) noexcept {
+    Eigen::Map<Vector3<T>> previous(previous_);
+    previous = v;
   }
 
   Quaternion<T> q_;
-  Vector3<T> previous_increment_ = Vector3<T>::Zero();
+  T previous_[3] = {T(0), T(0), T(0)};
   RenormalizationPolicy policy_;
   std::uint32_t since_renormalization_ = 0;
 };

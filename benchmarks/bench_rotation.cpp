@@ -1,0 +1,414 @@
+// hamilton-bench: custom-main
+// Rotations (rotation.hpp) beside the Eigen code a user would otherwise write, same inputs,
+// same binary: one vector, 10⁴ points, matrix both ways, axis–angle both ways, nearest
+// rotation of a drifted matrix, two vectors, angular distance; float and double.
+// Names are "<operation>/<scalar>/hamilton|eigen"; the ratio table at the end pairs them.
+// The "points_break_even/*" family (hamilton only) compares rotate() per point against the
+// matrix path of rotate_points_into for small N; it is what rotation.hpp's comment on the
+// break-even refers to.
+//
+// Run: bench_rotation --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+
+#include "bench_support.hpp"
+#include "hamilton/interop.hpp"
+#include "hamilton/rotation.hpp"
+
+namespace {
+
+using hamilton::Quaternion;
+using hamilton::bench::kInputMask;
+using hamilton::bench::kInputs;
+template <class T>
+using Vec3 = Eigen::Matrix<T, 3, 1>;
+template <class T>
+using Mat3 = Eigen::Matrix<T, 3, 3>;
+
+template <class T>
+std::vector<Eigen::Quaternion<T>> eigen_copies(const std::vector<Quaternion<T>>& qs) {
+  std::vector<Eigen::Quaternion<T>> out;
+  out.reserve(qs.size());
+  for (const auto& q : qs) out.push_back(hamilton::to_eigen(q));
+  return out;
+}
+
+template <class T>
+std::vector<Mat3<T>> rotation_matrices() {
+  std::vector<Mat3<T>> out;
+  for (const auto& q : hamilton::bench::random_unit_quaternions<T>()) out.push_back(hamilton::to_rotation_matrix(q));
+  return out;
+}
+
+/// Rotation matrices with a random drift of 1e-4 (float: 1e-3) per entry, for the nearest-rotation benchmark.
+template <class T>
+std::vector<Mat3<T>> drifted_matrices() {
+  std::mt19937_64 rng(hamilton::bench::kSeed + 7);
+  const double scale = sizeof(T) == sizeof(float) ? 1e-3 : 1e-4;
+  std::uniform_real_distribution<double> u(-scale, scale);
+  std::vector<Mat3<T>> out = rotation_matrices<T>();
+  for (auto& m : out)
+    for (int i = 0; i < 9; ++i) m(i) += static_cast<T>(u(rng));
+  return out;
+}
+
+template <class T>
+std::vector<T> random_angles() {
+  std::mt19937_64 rng(hamilton::bench::kSeed + 3);
+  std::uniform_real_distribution<double> u(-3.14159, 3.14159);
+  std::vector<T> out(kInputs);
+  for (auto& a : out) a = static_cast<T>(u(rng));
+  return out;
+}
+
+template <class T>
+std::vector<Vec3<T>> random_unit_vectors() {
+  std::vector<Vec3<T>> out = hamilton::bench::random_vectors<T>();
+  for (auto& v : out) v.normalize();
+  return out;
+}
+
+// --- rotate one vector ---------------------------------------------------------------------
+
+template <class T>
+void rotate_hamilton(benchmark::State& state) {
+  const auto qs = hamilton::bench::random_unit_quaternions<T>();
+  const auto vs = hamilton::bench::random_vectors<T>();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Vec3<T> r = hamilton::rotate(qs[i & kInputMask], vs[i & kInputMask]);
+    benchmark::DoNotOptimize(r);
+    ++i;
+  }
+}
+template <class T>
+void rotate_eigen(benchmark::State& state) {
+  const auto qs = eigen_copies(hamilton::bench::random_unit_quaternions<T>());
+  const auto vs = hamilton::bench::random_vectors<T>();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Vec3<T> r = qs[i & kInputMask] * vs[i & kInputMask];
+    benchmark::DoNotOptimize(r);
+    ++i;
+  }
+}
+// hamilton's rotate against what many users write instead: build the matrix, multiply.
+template <class T>
+void rotate_eigen_matrix(benchmark::State& state) {
+  const auto qs = eigen_copies(hamilton::bench::random_unit_quaternions<T>());
+  const auto vs = hamilton::bench::random_vectors<T>();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Vec3<T> r = qs[i & kInputMask].toRotationMatrix() * vs[i & kInputMask];
+    benchmark::DoNotOptimize(r);
+    ++i;
+  }
+}
+
+template <class T>
+void rotate_inverse_hamilton(benchmark::State& state) {
+  const auto qs = hamilton::bench::random_unit_quaternions<T>();
+  const auto vs = hamilton::bench::random_vectors<T>();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Vec3<T> r = hamilton::rotate_inverse(qs[i & kInputMask], vs[i & kInputMask]);
+    benchmark::DoNotOptimize(r);
+    ++i;
+  }
+}
+template <class T>
+void rotate_inverse_eigen(benchmark::State& state) {
+  const auto qs = eigen_copies(hamilton::bench::random_unit_quaternions<T>());
+  const auto vs = hamilton::bench::random_vectors<T>();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Vec3<T> r = qs[i & kInputMask].conjugate() * vs[i & kInputMask];
+    benchmark::DoNotOptimize(r);
+    ++i;
+  }
+}
+
+// --- rotate many points -------------------------------------------------------------------
+
+constexpr Eigen::Index kManyPoints = 10000;
+
+template <class T>
+Eigen::Matrix<T, 3, Eigen::Dynamic> random_points(Eigen::Index n) {
+  std::mt19937_64 rng(hamilton::bench::kSeed + 5);
+  std::uniform_real_distribution<double> u(-10.0, 10.0);
+  Eigen::Matrix<T, 3, Eigen::Dynamic> p(3, n);
+  for (Eigen::Index i = 0; i < p.size(); ++i) p(i) = static_cast<T>(u(rng));
+  return p;
+}
+
+// Time per call (all points); items/s counts points.
+template <class T>
+void points_hamilton(benchmark::State& state) {
+  const auto qs = hamilton::bench::random_unit_quaternions<T>();
+  const auto p = random_points<T>(kManyPoints);
+  Eigen::Matrix<T, 3, Eigen::Dynamic> out(3, kManyPoints);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    hamilton::rotate_points_into(qs[i & kInputMask], p, out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    ++i;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kManyPoints);
+}
+template <class T>
+void points_eigen(benchmark::State& state) {
+  const auto qs = eigen_copies(hamilton::bench::random_unit_quaternions<T>());
+  const auto p = random_points<T>(kManyPoints);
+  Eigen::Matrix<T, 3, Eigen::Dynamic> out(3, kManyPoints);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    out.noalias() = qs[i & kInputMask].toRotationMatrix() * p;
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    ++i;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kManyPoints);
+}
+
+// Break-even of the matrix path: N points by rotate() one at a time vs rotate_points_into.
+template <class T>
+void break_even_rotate_loop(benchmark::State& state) {
+  const auto qs = hamilton::bench::random_unit_quaternions<T>();
+  const Eigen::Index n = state.range(0);
+  const auto p = random_points<T>(n);
+  Eigen::Matrix<T, 3, Eigen::Dynamic> out(3, n);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Quaternion<T>& q = qs[i & kInputMask];
+    for (Eigen::Index k = 0; k < n; ++k) out.col(k) = hamilton::rotate(q, p.col(k));
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    ++i;
+  }
+}
+template <class T>
+void break_even_matrix(benchmark::State& state) {
+  const auto qs = hamilton::bench::random_unit_quaternions<T>();
+  const Eigen::Index n = state.range(0);
+  const auto p = random_points<T>(n);
+  Eigen::Matrix<T, 3, Eigen::Dynamic> out(3, n);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    hamilton::rotate_points_into(qs[i & kInputMask], p, out);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    ++i;
+  }
+}
+
+// --- matrices -------------------------------------------------------------------------------
+
+template <class T>
+void to_matrix_hamilton(benchmark::State& state) {
+  const auto qs = hamilton::bench::random_unit_quaternions<T>();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Mat3<T> r = hamilton::to_rotation_matrix(qs[i & kInputMask]);
+    benchmark::DoNotOptimize(r);
+    ++i;
+  }
+}
+template <class T>
+void to_matrix_eigen(benchmark::State& state) {
+  const auto qs = eigen_copies(hamilton::bench::random_unit_quaternions<T>());
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Mat3<T> r = qs[i & kInputMask].toRotationMatrix();
+    benchmark::DoNotOptimize(r);
+    ++i;
+  }
+}
+
+template <class T>
+void from_matrix_hamilton(benchmark::State& state) {
+  const auto ms = rotation_matrices<T>();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Quaternion<T> q = hamilton::from_rotation_matrix(ms[i & kInputMask]);
+    benchmark::DoNotOptimize(q);
+    ++i;
+  }
+}
+template <class T>
+void from_matrix_eigen(benchmark::State& state) {
+  const auto ms = rotation_matrices<T>();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Eigen::Quaternion<T> q(ms[i & kInputMask]);
+    benchmark::DoNotOptimize(q);
+    ++i;
+  }
+}
+
+// The Eigen a user would write for a drifted matrix: SVD, U Vᵀ (det fixed), then the quaternion.
+template <class T>
+void nearest_hamilton(benchmark::State& state) {
+  const auto ms = drifted_matrices<T>();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Quaternion<T> q = hamilton::nearest_rotation_quaternion(ms[i & kInputMask]);
+    benchmark::DoNotOptimize(q);
+    ++i;
+  }
+}
+template <class T>
+void nearest_eigen(benchmark::State& state) {
+  const auto ms = drifted_matrices<T>();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Eigen::JacobiSVD<Mat3<T>> svd(ms[i & kInputMask], Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Mat3<T> d = Mat3<T>::Identity();
+    d(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < T(0) ? T(-1) : T(1);
+    Eigen::Quaternion<T> q(Mat3<T>(svd.matrixU() * d * svd.matrixV().transpose()));
+    benchmark::DoNotOptimize(q);
+    ++i;
+  }
+}
+
+// --- axis–angle -----------------------------------------------------------------------------
+
+template <class T>
+void from_axis_angle_hamilton(benchmark::State& state) {
+  const auto axes = random_unit_vectors<T>();
+  const auto angles = random_angles<T>();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Quaternion<T> q = hamilton::from_axis_angle(axes[i & kInputMask], angles[i & kInputMask]);
+    benchmark::DoNotOptimize(q);
+    ++i;
+  }
+}
+template <class T>
+void from_axis_angle_eigen(benchmark::State& state) {
+  const auto axes = random_unit_vectors<T>();
+  const auto angles = random_angles<T>();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Eigen::Quaternion<T> q(Eigen::AngleAxis<T>(angles[i & kInputMask], axes[i & kInputMask]));
+    benchmark::DoNotOptimize(q);
+    ++i;
+  }
+}
+
+template <class T>
+void to_axis_angle_hamilton(benchmark::State& state) {
+  const auto qs = hamilton::bench::random_unit_quaternions<T>();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    hamilton::AxisAngle<T> aa = hamilton::to_axis_angle(qs[i & kInputMask]);
+    benchmark::DoNotOptimize(aa);
+    ++i;
+  }
+}
+template <class T>
+void to_axis_angle_eigen(benchmark::State& state) {
+  const auto qs = eigen_copies(hamilton::bench::random_unit_quaternions<T>());
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Eigen::AngleAxis<T> aa(qs[i & kInputMask]);
+    benchmark::DoNotOptimize(aa);
+    ++i;
+  }
+}
+
+// --- two vectors, distance ------------------------------------------------------------------
+
+template <class T>
+void two_vectors_hamilton(benchmark::State& state) {
+  const auto a = hamilton::bench::random_vectors<T>(1.0, hamilton::bench::kSeed + 11);
+  const auto b = hamilton::bench::random_vectors<T>(1.0, hamilton::bench::kSeed + 12);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Quaternion<T> q = hamilton::from_two_vectors(a[i & kInputMask], b[i & kInputMask]);
+    benchmark::DoNotOptimize(q);
+    ++i;
+  }
+}
+template <class T>
+void two_vectors_eigen(benchmark::State& state) {
+  const auto a = hamilton::bench::random_vectors<T>(1.0, hamilton::bench::kSeed + 11);
+  const auto b = hamilton::bench::random_vectors<T>(1.0, hamilton::bench::kSeed + 12);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    Eigen::Quaternion<T> q = Eigen::Quaternion<T>::FromTwoVectors(a[i & kInputMask], b[i & kInputMask]);
+    benchmark::DoNotOptimize(q);
+    ++i;
+  }
+}
+
+template <class T>
+void distance_hamilton(benchmark::State& state) {
+  const auto p = hamilton::bench::random_unit_quaternions<T>();
+  const auto q = hamilton::bench::random_unit_quaternions<T>(hamilton::bench::kSeed + 9);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    T d = hamilton::angular_distance(p[i & kInputMask], q[i & kInputMask]);
+    benchmark::DoNotOptimize(d);
+    ++i;
+  }
+}
+template <class T>
+void distance_eigen(benchmark::State& state) {
+  const auto p = eigen_copies(hamilton::bench::random_unit_quaternions<T>());
+  const auto q = eigen_copies(hamilton::bench::random_unit_quaternions<T>(hamilton::bench::kSeed + 9));
+  std::size_t i = 0;
+  for (auto _ : state) {
+    T d = p[i & kInputMask].angularDistance(q[i & kInputMask]);
+    benchmark::DoNotOptimize(d);
+    ++i;
+  }
+}
+
+template <class T>
+void register_all(const std::string& s) {
+  using benchmark::RegisterBenchmark;
+  RegisterBenchmark(("rotate/" + s + "/hamilton").c_str(), rotate_hamilton<T>);
+  RegisterBenchmark(("rotate/" + s + "/eigen").c_str(), rotate_eigen<T>);
+  RegisterBenchmark(("rotate_vs_eigen_matrix/" + s + "/hamilton").c_str(), rotate_hamilton<T>);
+  RegisterBenchmark(("rotate_vs_eigen_matrix/" + s + "/eigen").c_str(), rotate_eigen_matrix<T>);
+  RegisterBenchmark(("rotate_inverse/" + s + "/hamilton").c_str(), rotate_inverse_hamilton<T>);
+  RegisterBenchmark(("rotate_inverse/" + s + "/eigen").c_str(), rotate_inverse_eigen<T>);
+  RegisterBenchmark(("rotate_points_1e4/" + s + "/hamilton").c_str(), points_hamilton<T>);
+  RegisterBenchmark(("rotate_points_1e4/" + s + "/eigen").c_str(), points_eigen<T>);
+  RegisterBenchmark(("to_rotation_matrix/" + s + "/hamilton").c_str(), to_matrix_hamilton<T>);
+  RegisterBenchmark(("to_rotation_matrix/" + s + "/eigen").c_str(), to_matrix_eigen<T>);
+  RegisterBenchmark(("from_rotation_matrix/" + s + "/hamilton").c_str(), from_matrix_hamilton<T>);
+  RegisterBenchmark(("from_rotation_matrix/" + s + "/eigen").c_str(), from_matrix_eigen<T>);
+  RegisterBenchmark(("nearest_rotation_svd/" + s + "/hamilton").c_str(), nearest_hamilton<T>);
+  RegisterBenchmark(("nearest_rotation_svd/" + s + "/eigen").c_str(), nearest_eigen<T>);
+  RegisterBenchmark(("from_axis_angle/" + s + "/hamilton").c_str(), from_axis_angle_hamilton<T>);
+  RegisterBenchmark(("from_axis_angle/" + s + "/eigen").c_str(), from_axis_angle_eigen<T>);
+  RegisterBenchmark(("to_axis_angle/" + s + "/hamilton").c_str(), to_axis_angle_hamilton<T>);
+  RegisterBenchmark(("to_axis_angle/" + s + "/eigen").c_str(), to_axis_angle_eigen<T>);
+  RegisterBenchmark(("from_two_vectors/" + s + "/hamilton").c_str(), two_vectors_hamilton<T>);
+  RegisterBenchmark(("from_two_vectors/" + s + "/eigen").c_str(), two_vectors_eigen<T>);
+  RegisterBenchmark(("angular_distance/" + s + "/hamilton").c_str(), distance_hamilton<T>);
+  RegisterBenchmark(("angular_distance/" + s + "/eigen").c_str(), distance_eigen<T>);
+  for (const int n : {1, 2, 3, 4, 8, 16, 64}) {
+    RegisterBenchmark(("points_break_even/" + s + "/rotate_loop").c_str(), break_even_rotate_loop<T>)->Arg(n);
+    RegisterBenchmark(("points_break_even/" + s + "/matrix").c_str(), break_even_matrix<T>)->Arg(n);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  register_all<float>("float");
+  register_all<double>("double");
+  return hamilton::bench::run_with_ratio_table(argc, argv);
+}

@@ -1,0 +1,40 @@
+# Shared by scripts/test.sh, scripts/bench.sh and .ci/run (source it; it defines functions only).
+
+HAMILTON_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+HAMILTON_JOBS="${HAMILTON_JOBS:-$(nproc 2>/dev/null || echo 2)}"
+
+# ccache, when installed, shares objects between build folders of the same tree and between
+# clones: paths under the source root are hashed relative to it.
+if command -v ccache >/dev/null 2>&1; then
+  export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$HAMILTON_ROOT}"
+  export CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
+fi
+
+# hamilton_configure BUILD_DIR CXX_COMPILER [cmake args...]
+# Configures BUILD_DIR with Ninja when available. An existing build folder keeps its generator;
+# one configured for another compiler is reconfigured from scratch.
+hamilton_configure() {
+  local build_dir="$1" cxx="$2"
+  shift 2
+  local args=()
+  local cxx_path
+  cxx_path="$(command -v "$cxx")" || { echo "hamilton: compiler $cxx not found" >&2; return 1; }
+  if [[ -f "$build_dir/CMakeCache.txt" ]]; then
+    local cached
+    cached="$(sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$build_dir/CMakeCache.txt")"
+    if [[ -z "$cached" || "$(readlink -f "$cached")" != "$(readlink -f "$cxx_path")" ]]; then
+      rm -rf "$build_dir/CMakeCache.txt" "$build_dir/CMakeFiles"
+    else
+      cxx_path="$cached"  # same compiler under another name: keep the cache as it is
+    fi
+  fi
+  if [[ ! -f "$build_dir/CMakeCache.txt" ]] && command -v ninja >/dev/null 2>&1; then
+    args+=(-G Ninja)
+  fi
+  if command -v ccache >/dev/null 2>&1; then
+    args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  else
+    args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=)
+  fi
+  cmake -S "$HAMILTON_ROOT" -B "$build_dir" "${args[@]}" -DCMAKE_CXX_COMPILER="$cxx_path" "$@"
+}
