@@ -23,13 +23,18 @@
 //
 // Timing: ns per gyro sample = the median over repeats (interleaved across methods) of the time
 // of one pass over all precomputed samples divided by the number of samples; only the updates are
-// inside the timed region, the attitude is consumed after it. updates/s = 1e9 / that, the real-time
+// inside the timed region, the attitude is consumed after it. The time is the thread's CPU time,
+// which on a loaded machine leaves out the time slices given to other processes; the JSON also
+// has the wall-clock median (wall_ns_per_update), equal to it on an idle machine. updates/s = 1e9 / that, the real-time
 // factor = updates/s / 10 kHz. For the two- and three-sample methods one attitude update consumes
 // two or three samples; the times are still per sample, so every row is comparable at 10 kHz.
 // Accuracy, in a separate untimed pass, after every update: the angle of q ⊗ q_true* (nav frame),
 // its final and maximum, max | |q| − 1 |, and the drift: the norm of the change of the nav-frame
 // error rotation vector between two instants that are whole cone periods (and whole multiples of
-// 2 and 3 samples) after start-up, over the time between them, in deg/h (DESIGN.md).
+// 2 and 3 samples) after start-up, over the time between them, in deg/h (DESIGN.md). The
+// theory column is the exact drift of each algorithm from the oracle's coning_drift_of_update;
+// the JSON also has the small-angle formula of the issue (drift_small_angle_deg_per_h).
+// Paced mode: see run_paced().
 
 #include <algorithm>
 #include <cerrno>
@@ -41,6 +46,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <pthread.h>
@@ -108,14 +114,15 @@ void print_usage(std::FILE* out) {
                "  --duration S     simulated seconds of gyro data (default 10; 0.01 to 1000)\n"
                "  --paced S        seconds of the real-time 10 kHz run (default 2; 0 skips it; at most 600)\n"
                "  --float          run everything in float instead of double\n"
-               "  --json FILE      also write the results as JSON to FILE ('-' for stdout)\n"
+               "  --json FILE      also write the results as JSON to FILE ('-': to stdout, instead of the table)\n"
                "  --repeats N      timing repeats per method, the median is reported (default 11; 7 to 1001)\n"
                "  --write-csv FILE write the scenario's gyro rates (t, wx, wy, wz; --duration seconds) as CSV\n"
                "                   for examples/imu_csv and exit\n"
                "  --help           this text\n"
-               "Columns: ns/update = ns per 10 kHz gyro sample (median of the repeats), updates/s = samples\n"
-               "per second, RTF = updates/s / 10 kHz; errors in rad against the analytic attitude; drift =\n"
-               "growth of the error between whole cone periods, deg/h; theory = the method's coning drift.\n"
+               "Columns: ns/update = thread CPU ns per 10 kHz gyro sample (median of the repeats), updates/s =\n"
+               "samples per second, RTF = updates/s / 10 kHz; errors in rad against the analytic attitude;\n"
+               "drift = growth of the error between whole cone periods, deg/h; theory = the exact coning drift\n"
+               "of the method (tests/coning_oracle.hpp); max norm err = max | |q| - 1 |.\n"
                "The exit status is 0 whether or not the targets are met, 2 on bad options.\n");
 }
 
@@ -615,13 +622,16 @@ PacedResult run_paced(const Inputs<T>& in, double seconds) {
   // an IMU loop reading a sample FIFO would: every sample is integrated, each late one counted.
   bool previous_missed = false;
   std::int64_t deadline = now_ns() + 1000000;  // start 1 ms from now
+  std::size_t sample = 0;
   for (std::size_t i = 0; i < n; ++i) {
+    const Vector3<T>& omega = rates[sample];
+    sample = sample + 1 == m ? 0 : sample + 1;
     const timespec ts = to_timespec(deadline);
     while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
     }
     const std::int64_t woke = now_ns();
     escape(&loop);
-    loop.update_rate(rates[i % m], dt);
+    loop.update_rate(omega, dt);
     escape(&loop);
     const std::int64_t done = now_ns();
     compute[i] = done - woke;
@@ -861,7 +871,7 @@ std::string json_percentiles(const Percentiles& p, bool with_p999) {
   return s + ", \"max\": " + json_number(p.max) + "}";
 }
 
-bool write_json(const std::string& path, const Options& o, std::size_t samples, const std::vector<MethodResult>& rs,
+bool write_json(std::FILE* out, const Options& o, std::size_t samples, const std::vector<MethodResult>& rs,
                 const PacedResult& paced, const std::vector<Target>& ts, const Machine& m) {
   std::string j;
   j += "{\"rate_hz\": " + json_number(static_cast<double>(kRateHz)) + ", \"duration_s\": " + json_number(o.duration_s) +
@@ -913,14 +923,8 @@ bool write_json(const std::string& path, const Options& o, std::size_t samples, 
        ", \"kernel\": " + json_string(m.kernel) + ", \"compiler\": " + json_string(m.compiler) +
        ", \"build\": " + json_string(m.build) + ", \"repeats\": " + std::to_string(o.repeats) + "}}\n";
 
-  if (path == "-") {
-    std::fputs(j.c_str(), stdout);
-    return true;
-  }
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (f == nullptr) return false;
-  const bool ok = std::fputs(j.c_str(), f) >= 0;
-  return std::fclose(f) == 0 && ok;
+  const bool ok = std::fputs(j.c_str(), out) >= 0;
+  return (out == stdout ? std::fflush(out) == 0 : std::fclose(out) == 0) && ok;
 }
 
 /// The scenario's gyro rates as the CSV examples/imu_csv reads: t is the end of each sample
@@ -948,6 +952,15 @@ bool write_csv(const std::string& path, std::size_t samples) {
 
 template <class T>
 int run(const Options& o) {
+  // The JSON file is opened first, so that a bad path fails before the measurement, not after.
+  std::FILE* json = nullptr;
+  if (!o.json_path.empty()) {
+    json = o.json_path == "-" ? stdout : std::fopen(o.json_path.c_str(), "w");
+    if (json == nullptr) {
+      std::fprintf(stderr, "attitude_loop: cannot write %s: %s\n", o.json_path.c_str(), std::strerror(errno));
+      return 1;
+    }
+  }
   const std::size_t samples = static_cast<std::size_t>(std::llround(static_cast<long double>(o.duration_s) * kRateHz));
   const Inputs<T> in = make_inputs<T>(samples);
   const std::vector<MethodResult> rs = run_methods(in, o.repeats);
@@ -956,7 +969,7 @@ int run(const Options& o) {
   const std::vector<Target> ts = evaluate_targets(rs, paced);
   const Machine m = describe_machine();
   if (o.json_path != "-") print_table(o, samples, rs, paced, ts, m);
-  if (!o.json_path.empty() && !write_json(o.json_path, o, samples, rs, paced, ts, m)) {
+  if (json != nullptr && !write_json(json, o, samples, rs, paced, ts, m)) {
     std::fprintf(stderr, "attitude_loop: cannot write %s: %s\n", o.json_path.c_str(), std::strerror(errno));
     return 1;
   }

@@ -174,7 +174,7 @@ void normalize_chain_eigen(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 
-#define HAMILTON_BENCH_PAIR(op)                                  \
+#define HAMILTON_BENCH_PAIR(op)                                   \
   BENCHMARK(op##_hamilton<float>)->Name(#op "/float/hamilton");   \
   BENCHMARK(op##_eigen<float>)->Name(#op "/float/eigen");         \
   BENCHMARK(op##_hamilton<double>)->Name(#op "/double/hamilton"); \

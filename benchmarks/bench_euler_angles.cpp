@@ -148,8 +148,8 @@ void to_euler_runtime_eigen(benchmark::State& state) {
   }
 }
 
-#define HAMILTON_EULER_BENCH_PAIR(op, fn, T, name)                               \
-  BENCHMARK_TEMPLATE(fn##_hamilton, T)->Name(#op "/" name "/hamilton");          \
+#define HAMILTON_EULER_BENCH_PAIR(op, fn, T, name)                      \
+  BENCHMARK_TEMPLATE(fn##_hamilton, T)->Name(#op "/" name "/hamilton"); \
   BENCHMARK_TEMPLATE(fn##_eigen, T)->Name(#op "/" name "/eigen")
 
 HAMILTON_EULER_BENCH_PAIR(from_euler_ZYX, from_euler_ZYX, float, "float");

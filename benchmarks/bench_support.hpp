@@ -74,13 +74,14 @@ class RatioReporter : public benchmark::ConsoleReporter {
       if (!is_median && !is_single) continue;
       const std::string name = run.run_name.str();
       if (is_single && medians_.count(name) != 0) continue;  // a median, once reported, wins
-      medians_[name] = run.GetAdjustedRealTime() * 1e9 / benchmark::GetTimeUnitMultiplier(run.time_unit);
+      // CPU time: on a shared machine it excludes the time the benchmark thread was preempted.
+      medians_[name] = run.GetAdjustedCPUTime() * 1e9 / benchmark::GetTimeUnitMultiplier(run.time_unit);
     }
   }
 
   /// Prints "operation/scalar  hamilton ns  eigen ns  ratio" for every complete pair.
   void print_ratio_table() const {
-    std::printf("\n%-36s %12s %12s %8s\n", "operation/scalar (median)", "hamilton ns", "eigen ns", "ratio");
+    std::printf("\n%-36s %12s %12s %8s\n", "operation/scalar (median CPU)", "hamilton ns", "eigen ns", "ratio");
     for (const auto& [name, ns] : medians_) {
       const std::string suffix = "/hamilton";
       if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;

@@ -54,12 +54,15 @@ void two_triples_one_rotation() {
   const double pitch = kPi / 2;
   const Quaternion<double> a = hamilton::from_roll_pitch_yaw(10 * kDeg, pitch, 30 * kDeg);
   const Quaternion<double> b = hamilton::from_roll_pitch_yaw(30 * kDeg, pitch, 50 * kDeg);
-  std::printf("   (roll, pitch, yaw) = (10, 90, 30) deg -> q = (%+.12f, %+.12f, %+.12f, %+.12f)\n", a.w(), a.x(), a.y(), a.z());
-  std::printf("   (roll, pitch, yaw) = (30, 90, 50) deg -> q = (%+.12f, %+.12f, %+.12f, %+.12f)\n", b.w(), b.x(), b.y(), b.z());
-  std::printf("   angle between the two attitudes: %.3g deg (only yaw - roll = 20 deg is seen)\n", angle_between_deg(a, b));
+  std::printf("   (roll, pitch, yaw) = (10, 90, 30) deg -> q = (%+.12f, %+.12f, %+.12f, %+.12f)\n", a.w(), a.x(), a.y(),
+              a.z());
+  std::printf("   (roll, pitch, yaw) = (30, 90, 50) deg -> q = (%+.12f, %+.12f, %+.12f, %+.12f)\n", b.w(), b.x(), b.y(),
+              b.z());
+  std::printf("   angle between the two attitudes: %.3g deg (only yaw - roll = 20 deg is seen)\n",
+              angle_between_deg(a, b));
   const Vector3<double> rpy = hamilton::to_roll_pitch_yaw(a);
-  std::printf("   to_roll_pitch_yaw returns (%.6f, %.6f, %.6f) deg: yaw = 0, roll carries roll - yaw\n",
-              rpy[0] / kDeg, rpy[1] / kDeg, rpy[2] / kDeg);
+  std::printf("   to_roll_pitch_yaw returns (%.6f, %.6f, %.6f) deg: yaw = 0, roll carries roll - yaw\n", rpy[0] / kDeg,
+              rpy[1] / kDeg, rpy[2] / kDeg);
   // Turning about the body z axis at pitch 90 deg: the body z axis is horizontal and neither
   // the yaw axis (vertical) nor the roll axis (now vertical too) can produce it.
   const Quaternion<double> turned = a * Quaternion<double>(std::cos(0.5 * kDeg), 0, 0, std::sin(0.5 * kDeg));
@@ -72,7 +75,8 @@ void two_triples_one_rotation() {
 
 void rates_near_the_lock() {
   std::printf("2. Body rate r = 0.01 rad/s about body z, roll = 0, pitch = 90 deg - delta\n");
-  std::printf("   %10s %16s %16s %18s %12s\n", "delta deg", "yaw' rad/s", "roll' rad/s", "yaw' numerical", "|q'| rad/s");
+  std::printf("   %10s %16s %16s %18s %12s\n", "delta deg", "yaw' rad/s", "roll' rad/s", "yaw' numerical",
+              "|q'| rad/s");
   const Vector3<double> w(0.0, 0.0, 0.01);
   for (double delta : {10.0, 1.0, 0.1, 0.01, 1e-3, 1e-4}) {
     const Vector3<double> rpy(0.0, (90.0 - delta) * kDeg, 0.0);
@@ -92,11 +96,12 @@ void integrate_through_the_lock() {
   const Vector3<double> w(0.0, 0.5, 0.0002);
   const double dt = 0.01;
   const int steps = 600;
-  Quaternion<double> q;                       // quaternion loop, closed-form steps
+  Quaternion<double> q;                           // quaternion loop, closed-form steps
   Vector3<double> rpy = Vector3<double>::Zero();  // Euler angles, RK4 on the rate equations
   double max_euler_rate = 0, max_angle_jump = 0, max_q_step = 0, max_norm_error = 0;
   double max_q_error = 0, max_euler_error = 0;
-  std::printf("   %6s  %-44s  %-28s  %-28s\n", "t s", "quaternion (w, x, y, z)", "angles of q: roll pitch yaw", "RK4 angles: roll pitch yaw");
+  std::printf("   %6s  %-44s  %-28s  %-28s\n", "t s", "quaternion (w, x, y, z)", "angles of q: roll pitch yaw",
+              "RK4 angles: roll pitch yaw");
   Vector3<double> previous_angles = hamilton::to_roll_pitch_yaw(q);
   for (int k = 1; k <= steps; ++k) {
     const Quaternion<double> q_next = body_rate_step(q, w, dt);
@@ -121,17 +126,18 @@ void integrate_through_the_lock() {
     }
     previous_angles = angles;
     if (k % 50 == 0 || (k >= 308 && k <= 320 && k % 2 == 0)) {
-      std::printf("   %6.2f  (%+.5f, %+.5f, %+.5f, %+.5f)  %8.2f %8.2f %8.2f   %8.2f %8.2f %8.2f\n", t, q.w(), q.x(), q.y(),
-                  q.z(), angles[0] / kDeg, angles[1] / kDeg, angles[2] / kDeg, rpy[0] / kDeg, rpy[1] / kDeg, rpy[2] / kDeg);
+      std::printf("   %6.2f  (%+.5f, %+.5f, %+.5f, %+.5f)  %8.2f %8.2f %8.2f   %8.2f %8.2f %8.2f\n", t, q.w(), q.x(),
+                  q.y(), q.z(), angles[0] / kDeg, angles[1] / kDeg, angles[2] / kDeg, rpy[0] / kDeg, rpy[1] / kDeg,
+                  rpy[2] / kDeg);
     }
   }
-  std::printf("   quaternion: largest step |q(k+1) - q(k)| = %.5f (|w| dt / 2 = %.5f), | |q| - 1 | <= %.2g,\n", max_q_step,
-              0.5 * w.norm() * dt, max_norm_error);
+  std::printf("   quaternion: largest step |q(k+1) - q(k)| = %.5f (|w| dt / 2 = %.5f), | |q| - 1 | <= %.2g,\n",
+              max_q_step, 0.5 * w.norm() * dt, max_norm_error);
   std::printf("               largest attitude error vs exp(w t / 2) = %.3g deg\n", max_q_error);
   std::printf("   angles of that quaternion: largest change in one 10 ms step = %.1f deg (yaw and roll flip by 180)\n",
               max_angle_jump / kDeg);
-  std::printf("   Euler-angle RK4: largest angle rate met = %.3g rad/s, largest attitude error = %.3g deg\n", max_euler_rate,
-              max_euler_error);
+  std::printf("   Euler-angle RK4: largest angle rate met = %.3g rad/s, largest attitude error = %.3g deg\n",
+              max_euler_rate, max_euler_error);
 }
 
 }  // namespace

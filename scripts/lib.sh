@@ -11,8 +11,9 @@ if command -v ccache >/dev/null 2>&1; then
 fi
 
 # hamilton_configure BUILD_DIR CXX_COMPILER [cmake args...]
-# Configures BUILD_DIR with Ninja when available. An existing build folder keeps its generator;
-# one configured for another compiler is reconfigured from scratch.
+# Configures BUILD_DIR, a new one with the generator HAMILTON_GENERATOR if set (CMake's default
+# otherwise). An existing build folder keeps its generator; one configured for another compiler
+# is reconfigured from scratch.
 hamilton_configure() {
   local build_dir="$1" cxx="$2"
   shift 2
@@ -28,8 +29,8 @@ hamilton_configure() {
       cxx_path="$cached"  # same compiler under another name: keep the cache as it is
     fi
   fi
-  if [[ ! -f "$build_dir/CMakeCache.txt" ]] && command -v ninja >/dev/null 2>&1; then
-    args+=(-G Ninja)
+  if [[ ! -f "$build_dir/CMakeCache.txt" && -n "${HAMILTON_GENERATOR:-}" ]]; then
+    args+=(-G "$HAMILTON_GENERATOR")
   fi
   if command -v ccache >/dev/null 2>&1; then
     args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)

@@ -99,7 +99,8 @@ RefQ<R> ref_product(const RefQ<R>& p, const RefQ<R>& q) {
   for (int a = 0; a < 4; ++a)
     for (int b = 0; b < 4; ++b) {
       const UnitProduct& e = kUnitTable[a][b];
-      r[static_cast<std::size_t>(e.index)] += R(e.sign) * p[static_cast<std::size_t>(a)] * q[static_cast<std::size_t>(b)];
+      r[static_cast<std::size_t>(e.index)] +=
+          R(e.sign) * p[static_cast<std::size_t>(a)] * q[static_cast<std::size_t>(b)];
     }
   return r;
 }
@@ -483,8 +484,9 @@ TYPED_TEST(Algebra, ConjugateOfProductReversesOrder) {
   Worst worst = make_worst<T>("(pq)* = q* p*", 2 * gamma_eps(4));
   for_each_input<T>([&](Kind kind, const Quaternion<T>& p, const Quaternion<T>& q, const Quaternion<T>&) {
     const R scale = ref_norm(to_ref<R>(p)) * ref_norm(to_ref<R>(q));
-    worst.add(kind, err_eps((p * q).conjugate(), to_ref<R>(q.conjugate() * p.conjugate()), scale),
-              [&] { return describe({p, q}); });
+    worst.add(kind, err_eps((p * q).conjugate(), to_ref<R>(q.conjugate() * p.conjugate()), scale), [&] {
+      return describe({p, q});
+    });
   });
   worst.check();
 }
@@ -496,7 +498,8 @@ TYPED_TEST(Algebra, NormIsMultiplicative) {
   // |pq| = |p||q|. Left: the product's error vector has 2-norm ≤ 2γ₄|p||q| (4ε), the squared
   // norm adds γ₄ (halved by the sqrt: 1ε), the sqrt u: 5.5ε. Right: two norms (γ₄/2 + u = 1.5ε
   // each) and a product (u): 3.5ε. Together 9ε, relative to |p||q|.
-  Worst worst = make_worst<T>("|pq| = |p||q|", 2 * gamma_eps(4) + gamma_eps(4) / 2 + 0.5 + 2 * (gamma_eps(4) / 2 + 0.5) + 0.5);
+  Worst worst =
+      make_worst<T>("|pq| = |p||q|", 2 * gamma_eps(4) + gamma_eps(4) / 2 + 0.5 + 2 * (gamma_eps(4) / 2 + 0.5) + 0.5);
   for_each_input<T>([&](Kind kind, const Quaternion<T>& p, const Quaternion<T>& q, const Quaternion<T>&) {
     const R scale = ref_norm(to_ref<R>(p)) * ref_norm(to_ref<R>(q));
     const R diff = ref_abs(static_cast<R>((p * q).norm()) - static_cast<R>(p.norm() * q.norm()));
@@ -526,8 +529,9 @@ TYPED_TEST(Algebra, DotNormAndNormalizedMatchReference) {
     const R e = static_cast<R>(eps<T>());
     const R exact_dot = P[0] * Q[0] + P[1] * Q[1] + P[2] * Q[2] + P[3] * Q[3];
     EXPECT_EQ(p.dot(q), q.dot(p));  // the same products in the same order
-    dot.add(kind, static_cast<double>(ref_abs(static_cast<R>(p.dot(q)) - exact_dot) / (e * np * nq)),
-            [&] { return describe({p, q}); });
+    dot.add(kind, static_cast<double>(ref_abs(static_cast<R>(p.dot(q)) - exact_dot) / (e * np * nq)), [&] {
+      return describe({p, q});
+    });
     squared_norm.add(kind, static_cast<double>(ref_abs(static_cast<R>(q.squared_norm()) - nq * nq) / (e * nq * nq)),
                      [&] { return describe({q}); });
     norm.add(kind, static_cast<double>(ref_abs(static_cast<R>(q.norm()) - nq) / (e * nq)),
@@ -593,10 +597,13 @@ TYPED_TEST(Algebra, DivisionUndoesMultiplication) {
     const RefQ<R> P = to_ref<R>(p), Q = to_ref<R>(q);
     const R np = ref_norm(P), nq = ref_norm(Q);
     const R inv_n2 = R(1) / (nq * nq);
-    quotient.add(kind, err_eps(p / q, ref_scale(ref_product(P, ref_conjugate(Q)), inv_n2), np / nq),
-                 [&] { return describe({p, q}); });
+    quotient.add(kind, err_eps(p / q, ref_scale(ref_product(P, ref_conjugate(Q)), inv_n2), np / nq), [&] {
+      return describe({p, q});
+    });
     left_quotient.add(kind, err_eps(left_divide(q, p), ref_scale(ref_product(ref_conjugate(Q), P), inv_n2), np / nq),
-                      [&] { return describe({p, q}); });
+                      [&] {
+                        return describe({p, q});
+                      });
     right.add(kind, err_eps((p / q) * q, P, np), [&] { return describe({p, q}); });
     left.add(kind, err_eps(q * left_divide(q, p), P, np), [&] { return describe({p, q}); });
   });
@@ -620,8 +627,7 @@ TYPED_TEST(Algebra, InverseConjugateNormalizedMatchEigen) {
     EXPECT_EQ(q.conjugate(), from(e.conjugate()));
     const R nq = ref_norm(to_ref<R>(q));
     inverse.add(kind, err_eps(q.inverse(), to_ref<R>(from(e.inverse())), R(1) / nq), [&] { return describe({q}); });
-    normalized.add(kind, err_eps(q.normalized(), to_ref<R>(from(e.normalized())), R(1)),
-                   [&] { return describe({q}); });
+    normalized.add(kind, err_eps(q.normalized(), to_ref<R>(from(e.normalized())), R(1)), [&] { return describe({q}); });
   });
   inverse.check();
   normalized.check();
@@ -720,8 +726,9 @@ TYPED_TEST(Algebra, IsApproxUsesEigensRelativeTolerance) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// The float product's vector path (quaternion.hpp, detail::product_float4) must round exactly
-// as the scalar formula: same bits, signed zeros included, on random and on special inputs.
+// The float product's and conjugate's vector paths (quaternion.hpp, detail::product_float4,
+// conjugate_float4) must give exactly the scalar formulas' bits, signed zeros included, on
+// random and on special inputs.
 
 std::uint32_t bits_of(float f) {
   std::uint32_t b;
@@ -741,14 +748,13 @@ Quaternion<float> scalar_formula(const Quaternion<float>& p, const Quaternion<fl
   for (int i = 0; i < 4; ++i) {
     const float u = a.data()[i], v = b.data()[i];
     if (std::isnan(u) && std::isnan(v)) continue;  // a NaN's sign and payload are not specified
-    if (bits_of(u) != bits_of(v))
-      return ::testing::AssertionFailure() << "component " << i << ": " << a << " vs " << b;
+    if (bits_of(u) != bits_of(v)) return ::testing::AssertionFailure() << "component " << i << ": " << a << " vs " << b;
   }
   return ::testing::AssertionSuccess();
 }
 
-TEST(FloatProduct, RunTimePathIsBitwiseTheFormula) {
-#if defined(HAMILTON_SIMD_FLOAT_PRODUCT)
+TEST(FloatFastPath, ProductAndConjugateAreBitwiseTheFormulas) {
+#if defined(HAMILTON_SIMD_FLOAT)
   std::printf("[  info    ] float product at run time: four-lane vector path\n");
 #else
   std::printf("[  info    ] float product at run time: scalar formula (no vector path on this compiler)\n");
@@ -759,10 +765,11 @@ TEST(FloatProduct, RunTimePathIsBitwiseTheFormula) {
     for (int n = 0; n < kRandomCases; ++n) {
       const Quaternion<float> p = random_input<float>(kind, rng), q = random_input<float>(kind, rng);
       ASSERT_TRUE(same_bits(p * q, scalar_formula(p, q)));
+      ASSERT_TRUE(same_bits(p.conjugate(), Quaternion<float>(p.w(), -p.x(), -p.y(), -p.z())));
       // Through views (unaligned, const), too.
       float buffer[9] = {0, p.w(), p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()};
-      ASSERT_TRUE(same_bits(QuaternionMap<const float>(buffer + 1) * QuaternionMap<float>(buffer + 5),
-                            scalar_formula(p, q)));
+      ASSERT_TRUE(
+          same_bits(QuaternionMap<const float>(buffer + 1) * QuaternionMap<float>(buffer + 5), scalar_formula(p, q)));
     }
   }
   // Signed zeros, infinities, NaN, subnormals, huge values.
@@ -775,6 +782,7 @@ TEST(FloatProduct, RunTimePathIsBitwiseTheFormula) {
     for (float& v : c) v = values[pick(rng)];
     const Quaternion<float> p(c[0], c[1], c[2], c[3]), q(c[4], c[5], c[6], c[7]);
     ASSERT_TRUE(same_bits(p * q, scalar_formula(p, q)));
+    ASSERT_TRUE(same_bits(p.conjugate(), Quaternion<float>(p.w(), -p.x(), -p.y(), -p.z())));
   }
 }
 

@@ -122,7 +122,15 @@ struct NumTraits<hamilton::test::ad::Dual<T>> : GenericNumTraits<hamilton::test:
   using NonInteger = D;
   using Literal = D;
   using Nested = D;
-  enum { IsComplex = 0, IsInteger = 0, IsSigned = 1, RequireInitialization = 1, ReadCost = 2, AddCost = 2, MulCost = 4 };
+  enum {
+    IsComplex = 0,
+    IsInteger = 0,
+    IsSigned = 1,
+    RequireInitialization = 1,
+    ReadCost = 2,
+    AddCost = 2,
+    MulCost = 4
+  };
   static inline D epsilon() { return D(NumTraits<T>::epsilon()); }
   static inline D dummy_precision() { return D(NumTraits<T>::dummy_precision()); }
   static inline D highest() { return D(NumTraits<T>::highest()); }
@@ -182,7 +190,9 @@ Quaternion<S> as_quaternion(const S& s) {
 struct Product {
   static constexpr const char* name = "p * q";
   template <class S>
-  static Quaternion<S> f(const Quaternion<S>& p, const Quaternion<S>& q) { return p * q; }
+  static Quaternion<S> f(const Quaternion<S>& p, const Quaternion<S>& q) {
+    return p * q;
+  }
   static LQ derivative(const LQ& p, const LQ& q, const LQ& dp, const LQ& dq) { return dp * q + p * dq; }
   static long double scale(const LQ& p, const LQ& q, const LQ& dp, const LQ& dq) {
     return dp.norm() * q.norm() + p.norm() * dq.norm();
@@ -192,17 +202,19 @@ struct Product {
 struct Norm {
   static constexpr const char* name = "|q|";
   template <class S>
-  static Quaternion<S> f(const Quaternion<S>&, const Quaternion<S>& q) { return as_quaternion(q.norm()); }
-  static LQ derivative(const LQ&, const LQ& q, const LQ&, const LQ& dq) {
-    return LQ(q.dot(dq) / q.norm(), 0, 0, 0);
+  static Quaternion<S> f(const Quaternion<S>&, const Quaternion<S>& q) {
+    return as_quaternion(q.norm());
   }
+  static LQ derivative(const LQ&, const LQ& q, const LQ&, const LQ& dq) { return LQ(q.dot(dq) / q.norm(), 0, 0, 0); }
   static long double scale(const LQ&, const LQ&, const LQ&, const LQ& dq) { return dq.norm(); }
   static constexpr double k = 5;
 };
 struct Normalized {
   static constexpr const char* name = "q / |q|";
   template <class S>
-  static Quaternion<S> f(const Quaternion<S>&, const Quaternion<S>& q) { return q.normalized(); }
+  static Quaternion<S> f(const Quaternion<S>&, const Quaternion<S>& q) {
+    return q.normalized();
+  }
   static LQ derivative(const LQ&, const LQ& q, const LQ&, const LQ& dq) {
     const long double n = q.norm();
     return dq / n - q * (q.dot(dq) / (n * n * n));
@@ -213,7 +225,9 @@ struct Normalized {
 struct Inverse {
   static constexpr const char* name = "q^-1";
   template <class S>
-  static Quaternion<S> f(const Quaternion<S>&, const Quaternion<S>& q) { return q.inverse(); }
+  static Quaternion<S> f(const Quaternion<S>&, const Quaternion<S>& q) {
+    return q.inverse();
+  }
   static LQ derivative(const LQ&, const LQ& q, const LQ&, const LQ& dq) { return -(q.inverse() * dq * q.inverse()); }
   static long double scale(const LQ&, const LQ& q, const LQ&, const LQ& dq) { return dq.norm() / q.squared_norm(); }
   static constexpr double k = 20;
@@ -221,7 +235,9 @@ struct Inverse {
 struct Division {
   static constexpr const char* name = "p / q";
   template <class S>
-  static Quaternion<S> f(const Quaternion<S>& p, const Quaternion<S>& q) { return p / q; }
+  static Quaternion<S> f(const Quaternion<S>& p, const Quaternion<S>& q) {
+    return p / q;
+  }
   static LQ derivative(const LQ& p, const LQ& q, const LQ& dp, const LQ& dq) {
     return dp * q.inverse() - p * q.inverse() * dq * q.inverse();
   }
@@ -233,7 +249,9 @@ struct Division {
 struct LeftDivision {
   static constexpr const char* name = "left_divide(q, p)";
   template <class S>
-  static Quaternion<S> f(const Quaternion<S>& p, const Quaternion<S>& q) { return left_divide(q, p); }
+  static Quaternion<S> f(const Quaternion<S>& p, const Quaternion<S>& q) {
+    return left_divide(q, p);
+  }
   static LQ derivative(const LQ& p, const LQ& q, const LQ& dp, const LQ& dq) {
     return q.inverse() * dp - q.inverse() * dq * q.inverse() * p;
   }
@@ -246,7 +264,8 @@ struct LeftDivision {
 /// Largest coefficient difference between a double quaternion (4 components) and a long double one.
 inline long double diff(const std::array<double, 4>& a, const LQ& b) {
   long double m = 0;
-  for (int i = 0; i < 4; ++i) m = std::max(m, std::fabs(static_cast<long double>(a[static_cast<std::size_t>(i)]) - b.data()[i]));
+  for (int i = 0; i < 4; ++i)
+    m = std::max(m, std::fabs(static_cast<long double>(a[static_cast<std::size_t>(i)]) - b.data()[i]));
   return m;
 }
 
@@ -254,13 +273,14 @@ struct WorstSeen {
   double derivative = 0;
   double value = 0;
   void print(const char* scalar, const char* op, double k) const {
-    std::printf("[  worst   ] %-10s %-20s derivative %7.3f eps (tol %.0f)   value %6.3f eps\n", scalar, op, derivative, k,
-                value);
+    std::printf("[  worst   ] %-10s %-20s derivative %7.3f eps (tol %.0f)   value %6.3f eps\n", scalar, op, derivative,
+                k, value);
   }
 };
 
 template <class Op, class Rng>
-void random_case(Rng& rng, Quaternion<double>& p, Quaternion<double>& q, Quaternion<double>& dp, Quaternion<double>& dq) {
+void random_case(Rng& rng, Quaternion<double>& p, Quaternion<double>& q, Quaternion<double>& dp,
+                 Quaternion<double>& dq) {
   p = random_quaternion<double>(rng);
   q = random_quaternion<double>(rng);
   dp = random_quaternion<double>(rng);
@@ -325,7 +345,7 @@ TYPED_TEST(AnalyticDerivatives, MatchFiniteDifferences) {
     // Keep the difference step well inside the region where q is far from zero (redraw).
     if (q.norm() < 0.25L || p.norm() < 0.25L) continue;
     ++n;
-    const LQ dp = dp0.cast<long double>() / dp0.norm(), dq = dq0.cast<long double>() / dq0.norm();
+    const LQ dp = dp0.cast<long double>().normalized(), dq = dq0.cast<long double>().normalized();
     const long double h = std::ldexp(1.0L, -12) * std::min(p.norm(), q.norm());
     const auto central = [&](long double step) {
       return (Op::f(p + step * dp, q + step * dq) - Op::f(p - step * dp, q - step * dq)) / (2 * step);
@@ -396,7 +416,8 @@ void check_jet() {
     // Values: the double computation, up to Jet's reciprocal-multiply division (1.5ε).
     const std::array<double, 4> value{r.w().a, r.x().a, r.y().a, r.z().a};
     const long double value_scale = std::max(lplain.coeffs().cwiseAbs().maxCoeff(), 1e-300L);
-    const double value_err = static_cast<double>(diff(value, lplain) / (static_cast<long double>(eps<double>()) * value_scale));
+    const double value_err =
+        static_cast<double>(diff(value, lplain) / (static_cast<long double>(eps<double>()) * value_scale));
     worst.value = std::max(worst.value, value_err);
     ASSERT_LE(value_err, 1.5 + 0.01) << Op::name << " " << p << " " << q;
     for (int c = 0; c < 8; ++c) {

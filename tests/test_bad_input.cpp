@@ -234,8 +234,8 @@ TYPED_TEST(BadInput, IsUnitAndIsFinite) {
   EXPECT_TRUE(is_unit(Q(T(1.1), T(0), T(0), T(0)), T(0.25)));
   EXPECT_FALSE(is_unit(Q(T(1.1), T(0), T(0), T(0)), T(0.2)));
   // is_finite looks at every component.
-  EXPECT_TRUE(is_finite(Q(std::numeric_limits<T>::max(), -std::numeric_limits<T>::max(),
-                          std::numeric_limits<T>::denorm_min(), T(0))));
+  EXPECT_TRUE(is_finite(
+      Q(std::numeric_limits<T>::max(), -std::numeric_limits<T>::max(), std::numeric_limits<T>::denorm_min(), T(0))));
   for (int i = 0; i < 4; ++i) {
     EXPECT_FALSE(is_finite(with_component(i, this->kNaN)));
     EXPECT_FALSE(is_finite(with_component(i, this->kInf)));

@@ -40,10 +40,10 @@ using Vec3L = Eigen::Matrix<LD, 3, 1>;
 
 constexpr LD kPiL = 3.14159265358979323846264338327950288L;
 
-constexpr std::array<EulerSequence, 12> kSequences = {
-    EulerSequence::XYZ, EulerSequence::XZY, EulerSequence::YXZ, EulerSequence::YZX,
-    EulerSequence::ZXY, EulerSequence::ZYX, EulerSequence::XYX, EulerSequence::XZX,
-    EulerSequence::YXY, EulerSequence::YZY, EulerSequence::ZXZ, EulerSequence::ZYZ};
+constexpr std::array<EulerSequence, 12> kSequences = {EulerSequence::XYZ, EulerSequence::XZY, EulerSequence::YXZ,
+                                                      EulerSequence::YZX, EulerSequence::ZXY, EulerSequence::ZYX,
+                                                      EulerSequence::XYX, EulerSequence::XZX, EulerSequence::YXY,
+                                                      EulerSequence::YZY, EulerSequence::ZXZ, EulerSequence::ZYZ};
 constexpr std::array<EulerFrame, 2> kFrames = {EulerFrame::intrinsic, EulerFrame::extrinsic};
 
 /// Random rotations per sequence × frame: 1e4 each, 2.4e5 per property and scalar type.
@@ -130,10 +130,12 @@ bool in_documented_range(const Vector3<T>& a, EulerSequence s) {
 struct Worst {
   LD value = 0;
   std::string where;
-  void update(LD v, const std::string& w) {
+  /// describe() is called only when v is the new worst, keeping the loops cheap.
+  template <class Describe>
+  void update(LD v, Describe&& describe) {
     if (!(v <= value)) {  // NaN counts as worse than anything
       value = v;
-      where = w;
+      where = describe();
     }
   }
 };
@@ -171,6 +173,31 @@ struct ScalarNames {
 };
 TYPED_TEST_SUITE(EulerAngles, test::ScalarTypes, ScalarNames);
 
+// --- The sequence table --------------------------------------------------------------------
+
+static_assert(euler_sequence_axes(EulerSequence::ZYX)[0] == 2 && euler_sequence_axes(EulerSequence::ZYX)[2] == 0);
+static_assert(is_proper_euler(EulerSequence::ZXZ) && !is_proper_euler(EulerSequence::XYZ));
+static_assert(detail::euler_plan(EulerSequence::XYZ, EulerFrame::extrinsic).i == 2, "extrinsic XYZ = intrinsic ZYX");
+
+TEST(EulerSequenceTable, AxesMatchTheNamesAndThereAreTwelveDistinctSequences) {
+  int proper = 0;
+  for (std::size_t n = 0; n < kSequences.size(); ++n) {
+    const EulerSequence s = kSequences[n];
+    const auto ax = euler_sequence_axes(s);
+    const std::string name = euler_sequence_name(s);
+    ASSERT_EQ(name.size(), 3u);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(name[static_cast<std::size_t>(k)], "XYZ"[ax[static_cast<std::size_t>(k)]]) << name;
+    EXPECT_NE(ax[0], ax[1]) << name;
+    EXPECT_NE(ax[1], ax[2]) << name;
+    EXPECT_EQ(static_cast<std::size_t>(s), n) << "kSequences lists the enumerators in order";
+    proper += is_proper_euler(s) ? 1 : 0;
+  }
+  EXPECT_EQ(proper, 6);
+  EXPECT_STREQ(euler_frame_name(EulerFrame::intrinsic), "intrinsic");
+  EXPECT_STREQ(euler_frame_name(EulerFrame::extrinsic), "extrinsic");
+}
+
 // --- Round trip q -> angles -> q, for uniform random rotations -------------------------------
 
 TYPED_TEST(EulerAngles, RoundTripAllSequencesUniformRotations) {
@@ -185,12 +212,14 @@ TYPED_TEST(EulerAngles, RoundTripAllSequencesUniformRotations) {
       for (int n = 0; n < kCasesPerCombo; ++n) {
         const Quaternion<T> q = random_unit_quaternion<T>(rng);
         const Vector3<T> a = to_euler_angles(q, s, f);
-        if (!in_documented_range(a, s) && out_of_range++ == 0) first_out_of_range = combo_name(s, f) + ": " + describe(q, a);
+        if (!in_documented_range(a, s) && out_of_range++ == 0)
+          first_out_of_range = combo_name(s, f) + ": " + describe(q, a);
         // The whole round trip in T.
-        worst_roundtrip.update(sign_free_diff(from_euler_angles(s, f, a), q), combo_name(s, f) + ": " + describe(q, a));
+        worst_roundtrip.update(sign_free_diff(from_euler_angles(s, f, a), q),
+                               [&] { return combo_name(s, f) + ": " + describe(q, a); });
         // to_euler_angles alone: its angles, rebuilt exactly (long double), against q.
         worst_decompose.update(sign_free_diff(from_euler_angles(s, f, to_ld(a)), q),
-                               combo_name(s, f) + ": " + describe(q, a));
+                               [&] { return combo_name(s, f) + ": " + describe(q, a); });
       }
     }
   }
@@ -219,7 +248,7 @@ TYPED_TEST(EulerAngles, FromEulerAnglesMatchesAngleAxisComposition) {
         // Inputs are unrestricted: draw from (−2π, 2π), twice the documented ranges.
         const Vector3<T> a = Eigen::Vector3d(wide(rng), wide(rng), wide(rng)).cast<T>();
         const Quaternion<T> q = from_euler_angles(s, f, a);
-        const std::string where = combo_name(s, f) + ": " + describe(q, a);
+        const auto where = [&] { return combo_name(s, f) + ": " + describe(q, a); };
         worst_ld.update(sign_free_diff(q, from_eigen(angle_axis_composition<LD>(s, f, to_ld(a)))), where);
         worst_eigen_t.update(sign_free_diff(q, from_eigen(angle_axis_composition<T>(s, f, a))), where);
         worst_norm.update(std::abs(static_cast<LD>(q.template cast<LD>().norm()) - 1.0L), where);
@@ -267,8 +296,10 @@ TYPED_TEST(EulerAngles, IntrinsicMeansMovingAxesExtrinsicMeansFixedAxes) {
       const Vector3<T> at = a.template cast<T>();
       const Vec3L got_fixed = to_ld(Vector3<T>(rotate(from_euler_angles(s, EulerFrame::extrinsic, at), v.cast<T>())));
       const Vec3L got_moving = to_ld(Vector3<T>(rotate(from_euler_angles(s, EulerFrame::intrinsic, at), v.cast<T>())));
-      worst_fixed.update((got_fixed - fixed).cwiseAbs().maxCoeff(), euler_sequence_name(s));
-      worst_moving.update((got_moving - moving).cwiseAbs().maxCoeff(), euler_sequence_name(s));
+      worst_fixed.update((got_fixed - fixed).cwiseAbs().maxCoeff(),
+                         [&] { return std::string(euler_sequence_name(s)); });
+      worst_moving.update((got_moving - moving).cwiseAbs().maxCoeff(),
+                          [&] { return std::string(euler_sequence_name(s)); });
     }
   }
   // |v| ≤ √3: the quaternion's error (≤ kCompose, plus ½ε from rounding the angles to T) through
@@ -311,7 +342,8 @@ TYPED_TEST(EulerAngles, ExtrinsicIsIntrinsicOfTheReversedSequence) {
   // A fixed example: extrinsic XYZ (a, b, c) = intrinsic ZYX (c, b, a).
   const Vector3<T> abc(T(0.3), T(-1.1), T(2.5));
   const Quaternion<T> q_extrinsic = from_euler_angles<EulerSequence::XYZ, EulerFrame::extrinsic>(abc);
-  const Quaternion<T> q_intrinsic = from_euler_angles<EulerSequence::ZYX, EulerFrame::intrinsic>(Vector3<T>(abc[2], abc[1], abc[0]));
+  const Quaternion<T> q_intrinsic =
+      from_euler_angles<EulerSequence::ZYX, EulerFrame::intrinsic>(Vector3<T>(abc[2], abc[1], abc[0]));
   EXPECT_EQ(q_extrinsic, q_intrinsic);
 }
 
@@ -360,7 +392,7 @@ TYPED_TEST(EulerAngles, ToEulerAnglesMatchesEigenEulerAnglesAsRotations) {
         const Eigen::Matrix<LD, 3, 3> R = to_eigen(q.template cast<LD>()).toRotationMatrix();
         const Eigen::Matrix<LD, 3, 3> R_ours = angle_axis_composition<LD>(s, f, to_ld(ours)).toRotationMatrix();
         const Eigen::Matrix<LD, 3, 3> R_theirs = angle_axis_composition<LD>(s, f, to_ld(theirs)).toRotationMatrix();
-        const std::string where = combo_name(s, f) + ": " + describe(q, ours);
+        const auto where = [&] { return combo_name(s, f) + ": " + describe(q, ours); };
         worst_ours.update((R_ours - R).cwiseAbs().maxCoeff(), where);
         worst_eigen.update((R_theirs - R).cwiseAbs().maxCoeff(), where);
         worst_between.update((R_ours - R_theirs).cwiseAbs().maxCoeff(), where);
@@ -422,7 +454,8 @@ TYPED_TEST(EulerAngles, NearGimbalLockTheDecompositionReproducesTheRotation) {
           const Quaternion<T> q = from_euler_angles(s, f, a).template cast<T>();
           const Vector3<T> got = to_euler_angles(q, s, f);
           if (!in_documented_range(got, s)) ++out_of_range;
-          worst.update(sign_free_diff(from_euler_angles(s, f, to_ld(got)), q), combo_name(s, f) + ": " + describe(q, got));
+          worst.update(sign_free_diff(from_euler_angles(s, f, to_ld(got)), q),
+                       [&] { return combo_name(s, f) + ": " + describe(q, got); });
         }
       }
     }
@@ -474,7 +507,8 @@ TYPED_TEST(EulerAngles, ExactlyAtGimbalLockTheThirdAngleIsZero) {
                                                        : (side == 0 ? -pi_of<T>() / T(2) : pi_of<T>() / T(2));
           if (got[2] != T(0) && not_locked++ == 0) first = combo_name(s, f) + ": " + describe(q, got);
           if (got[1] != expected_middle) ++wrong_middle;
-          worst.update(sign_free_diff(from_euler_angles(s, f, to_ld(got)), q), combo_name(s, f) + ": " + describe(q, got));
+          worst.update(sign_free_diff(from_euler_angles(s, f, to_ld(got)), q),
+                       [&] { return combo_name(s, f) + ": " + describe(q, got); });
         }
       }
     }
@@ -492,8 +526,10 @@ TYPED_TEST(EulerAngles, GimbalLockLosesOneDegreeOfFreedom) {
   // At pitch = +π/2 in intrinsic ZYX only yaw − roll matters: two different triples, one rotation.
   const T half_pi = pi_of<T>() / T(2);
   // (yaw, roll) = (0.5, 0.25) and (0.875, 0.625): binary fractions, so yaw − roll = 0.25 exactly in every T.
-  const Quaternion<T> q1 = from_euler_angles<EulerSequence::ZYX, EulerFrame::intrinsic>(Vector3<T>(T(0.5), half_pi, T(0.25)));
-  const Quaternion<T> q2 = from_euler_angles<EulerSequence::ZYX, EulerFrame::intrinsic>(Vector3<T>(T(0.875), half_pi, T(0.625)));
+  const Quaternion<T> q1 =
+      from_euler_angles<EulerSequence::ZYX, EulerFrame::intrinsic>(Vector3<T>(T(0.5), half_pi, T(0.25)));
+  const Quaternion<T> q2 =
+      from_euler_angles<EulerSequence::ZYX, EulerFrame::intrinsic>(Vector3<T>(T(0.875), half_pi, T(0.625)));
   EXPECT_LE(sign_free_diff(q1, q2), ltol<T>(2 * kCompose));  // two conversions
   // Whether or not the rounded input falls inside the lock threshold, the determined
   // combination yaw − roll comes back (an atan2 doubled: 2 ulp of the angle, plus the input's
@@ -510,7 +546,8 @@ TYPED_TEST(EulerAngles, GimbalLockLosesOneDegreeOfFreedom) {
 /// tf2::Quaternion::setRPY(roll, pitch, yaw), written out (tf2/LinearMath/Quaternion.h).
 Quaternion<LD> tf2_set_rpy(LD roll, LD pitch, LD yaw) {
   const LD hr = roll / 2, hp = pitch / 2, hy = yaw / 2;
-  const LD cr = std::cos(hr), sr = std::sin(hr), cp = std::cos(hp), sp = std::sin(hp), cy = std::cos(hy), sy = std::sin(hy);
+  const LD cr = std::cos(hr), sr = std::sin(hr), cp = std::cos(hp), sp = std::sin(hp), cy = std::cos(hy),
+           sy = std::sin(hy);
   return Quaternion<LD>(cr * cp * cy + sr * sp * sy,   // w
                         sr * cp * cy - cr * sp * sy,   // x
                         cr * sp * cy + sr * cp * sy,   // y
@@ -537,7 +574,7 @@ TYPED_TEST(EulerAngles, RollPitchYawMatchesTf2) {
     const Vector3<T> rpy = Eigen::Vector3d(u(rng), u(rng) / 2, u(rng)).cast<T>();
     const Quaternion<T> q = from_roll_pitch_yaw(rpy[0], rpy[1], rpy[2]);
     const Vec3L rpy_l = to_ld(rpy);
-    worst_from.update(sign_free_diff(q, tf2_set_rpy(rpy_l[0], rpy_l[1], rpy_l[2])), describe(q, rpy));
+    worst_from.update(sign_free_diff(q, tf2_set_rpy(rpy_l[0], rpy_l[1], rpy_l[2])), [&] { return describe(q, rpy); });
     // The named alias is exactly intrinsic ZYX (yaw, pitch, roll) and extrinsic XYZ (roll, pitch, yaw).
     if (q != from_euler_angles<EulerSequence::ZYX, EulerFrame::intrinsic>(Vector3<T>(rpy[2], rpy[1], rpy[0])) ||
         q != from_euler_angles(EulerSequence::XYZ, EulerFrame::extrinsic, rpy) || q != from_roll_pitch_yaw(rpy)) {
@@ -559,7 +596,7 @@ TYPED_TEST(EulerAngles, RollPitchYawMatchesTf2) {
       dk = std::min(dk, std::abs(dk - 2 * kPiL));  // ±π are the same angle
       d = std::max(d, dk * c);
     }
-    worst_to.update(d, describe(r, got));
+    worst_to.update(d, [&] { return describe(r, got); });
   }
   EXPECT_EQ(mismatches, 0);
   // setRPY: the same products as ours in another order; reference in long double: measured ≤ 1.4 ε.
@@ -622,7 +659,8 @@ TYPED_TEST(EulerAngles, IdentityHalfTurnsAndSmallAngles) {
         const Vector3<T> a = Eigen::Vector3d(tiny(rng), tiny(rng), tiny(rng)).cast<T>();
         const Vector3<T> back = to_euler_angles(from_euler_angles(s, f, a), s, f);
         const LD scale = static_cast<LD>(a.cwiseAbs().maxCoeff());
-        worst.update((to_ld(back) - to_ld(a)).cwiseAbs().maxCoeff() / scale, combo_name(s, f) + ": " + describe(Quaternion<T>(), a));
+        worst.update((to_ld(back) - to_ld(a)).cwiseAbs().maxCoeff() / scale,
+                     [&] { return combo_name(s, f) + ": " + describe(Quaternion<T>(), a); });
       }
     }
   }
@@ -647,11 +685,13 @@ TYPED_TEST(EulerAngles, AnglesNearPiAndAntipodalQuaternions) {
         const Quaternion<T> q = from_euler_angles(s, f, a).template cast<T>();
         const Vector3<T> got = to_euler_angles(q, s, f);
         if (!in_documented_range(got, s)) ++out_of_range;
-        worst_pi.update(sign_free_diff(from_euler_angles(s, f, to_ld(got)), q), combo_name(s, f) + ": " + describe(q, got));
+        worst_pi.update(sign_free_diff(from_euler_angles(s, f, to_ld(got)), q),
+                        [&] { return combo_name(s, f) + ": " + describe(q, got); });
         // −q is the same rotation: its angles rebuild it too.
         const Vector3<T> neg = to_euler_angles(-q, s, f);
         if (!in_documented_range(neg, s)) ++out_of_range;
-        worst_antipodal.update(sign_free_diff(from_euler_angles(s, f, to_ld(neg)), q), combo_name(s, f) + ": " + describe(q, neg));
+        worst_antipodal.update(sign_free_diff(from_euler_angles(s, f, to_ld(neg)), q),
+                               [&] { return combo_name(s, f) + ": " + describe(q, neg); });
       }
     }
   }
@@ -680,7 +720,8 @@ TYPED_TEST(EulerAngles, NonUnitQuaternionsGiveTheAnglesOfTheNormalisedOne) {
         // Any other scale in the range where |q|² neither over- nor underflows in float.
         for (T scale : {T(1e-15), T(0.37), T(7.5), T(1e15)}) {
           const Vector3<T> b = to_euler_angles(q * scale, s, f);
-          worst.update(sign_free_diff(from_euler_angles(s, f, to_ld(b)), q), combo_name(s, f) + ": " + describe(q, b));
+          worst.update(sign_free_diff(from_euler_angles(s, f, to_ld(b)), q),
+                       [&] { return combo_name(s, f) + ": " + describe(q, b); });
         }
       }
     }
@@ -762,7 +803,8 @@ TEST(EulerAnglesJet, DerivativesMatchFiniteDifferencesAndTheRoundTripJacobianIsI
         const Vector3<J> back = to_euler_angles(qj, s, f);
         for (int r = 0; r < 3; ++r) {
           EXPECT_NEAR(back[r].a, a[r], 1e-12);
-          for (int c = 0; c < 3; ++c) worst_identity = std::max(worst_identity, std::abs(back[r].v[c] - (r == c ? 1.0 : 0.0)));
+          for (int c = 0; c < 3; ++c)
+            worst_identity = std::max(worst_identity, std::abs(back[r].v[c] - (r == c ? 1.0 : 0.0)));
         }
         // d q / d angles against central differences in long double.
         const LD h = h_fd;
@@ -779,7 +821,8 @@ TEST(EulerAnglesJet, DerivativesMatchFiniteDifferencesAndTheRoundTripJacobianIsI
           };
           const Eigen::Matrix<LD, 4, 1> fd =
               (aligned(from_euler_angles(s, f, ap)) - aligned(from_euler_angles(s, f, am))) / (2 * h);
-          const Eigen::Matrix<LD, 4, 1> jet = Eigen::Vector4d(qj.w().v[c], qj.x().v[c], qj.y().v[c], qj.z().v[c]).cast<LD>();
+          const Eigen::Matrix<LD, 4, 1> jet =
+              Eigen::Vector4d(qj.w().v[c], qj.x().v[c], qj.y().v[c], qj.z().v[c]).cast<LD>();
           worst_fd = std::max(worst_fd, static_cast<double>((fd - jet).cwiseAbs().maxCoeff()));
         }
       }
@@ -793,7 +836,8 @@ TEST(EulerAnglesJet, DerivativesMatchFiniteDifferencesAndTheRoundTripJacobianIsI
   // is a product of sines and cosines of half angles), plus long double rounding / h (≈ 1e-14)
   // and the Jet's own (≈ 1e-16). Measured 2.08e-12 = h²/48 to 3 digits.
   EXPECT_LE(worst_fd, static_cast<double>(h_fd * h_fd / 48) + 1e-13);
-  std::printf("[ measured ] Jet round-trip Jacobian - I: %.3g, dq/da vs finite differences: %.3g\n", worst_identity, worst_fd);
+  std::printf("[ measured ] Jet round-trip Jacobian - I: %.3g, dq/da vs finite differences: %.3g\n", worst_identity,
+              worst_fd);
 }
 #endif
 

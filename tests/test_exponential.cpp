@@ -408,6 +408,7 @@ TYPED_TEST(ExponentialTest, RotationVectorRoundTripsUniform) {
   auto rng = make_rng();
   MaxError q_err{std::string("from(to(q)) - canonical q, ") + scalar_name<T>()};
   MaxError phi_err{std::string("to(from(phi)) - phi, |phi| < pi, ") + scalar_name<T>()};
+  MaxError norm_err{std::string("| |from_rotation_vector(phi)| - 1 |, ") + scalar_name<T>()};
   for (int n = 0; n < kRandomCases; ++n) {
     const Quaternion<T> q = test::random_unit_quaternion<T>(rng);
     const V3<T> phi = to_rotation_vector(q);
@@ -421,9 +422,13 @@ TYPED_TEST(ExponentialTest, RotationVectorRoundTripsUniform) {
                  (psi.template cast<LD>().norm() * eps<T>());
     phi_err.add(f);
     ASSERT_LE(f, 8) << psi.transpose();  // 3ε into q, recovered through atan2 (≤ 4ε)
+    const LD en = std::fabs(from_rotation_vector(psi).template cast<LD>().norm() - 1) / eps<T>();
+    norm_err.add(en);
+    ASSERT_LE(en, 2) << psi.transpose();  // cos² + (s|φ|)²: each term ~1ε, and they sum to 1
   }
   q_err.print();
   phi_err.print();
+  norm_err.print();
 }
 
 TYPED_TEST(ExponentialTest, RotationVectorsNearIdentity) {

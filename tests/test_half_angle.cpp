@@ -44,6 +44,12 @@ typedef long double Wide;
 constexpr const char* kWideName = "long double";
 #endif
 
+/// ε of T as a long double (for bounds computed in long double without implicit promotion).
+template <class T>
+constexpr LD eps_ld() {
+  return static_cast<LD>(test::eps<T>());
+}
+
 template <class T>
 const char* scalar_name() {
   if (std::is_same_v<T, float>) return "float";
@@ -270,8 +276,8 @@ TYPED_TEST(HalfAngleTest, LargeAnglesAndBeyondPi) {
     const LD th = std::sqrt(static_cast<LD>(x));
     const LD abs_c = std::fabs(static_cast<LD>(t.cos_half) - static_cast<LD>(ref.cos_half));
     const LD abs_s = std::fabs(static_cast<LD>(t.sin_half_over_angle) - static_cast<LD>(ref.sin_half_over_angle));
-    EXPECT_LE(abs_c, (2.0L + th / 4) * test::eps<T>()) << "theta=" << static_cast<double>(theta);
-    EXPECT_LE(abs_s, (3.0L + th / 4) * test::eps<T>() / th) << "theta=" << static_cast<double>(theta);
+    EXPECT_LE(abs_c, (2.0L + th / 4) * eps_ld<T>()) << "theta=" << static_cast<double>(theta);
+    EXPECT_LE(abs_s, (3.0L + th / 4) * eps_ld<T>() / th) << "theta=" << static_cast<double>(theta);
   }
   // Huge θ (up to θ² = max/2): finite, bounded, and still a unit quaternion's terms:
   // cos² + θ² (sin(θ/2)/θ)² = 1 to rounding (the product θ² s² is formed from x itself).
@@ -280,7 +286,7 @@ TYPED_TEST(HalfAngleTest, LargeAnglesAndBeyondPi) {
     ASSERT_TRUE(std::isfinite(t.cos_half) && std::isfinite(t.sin_half_over_angle)) << x;
     EXPECT_LE(std::fabs(t.cos_half), T(1));
     const LD th = std::sqrt(static_cast<LD>(x));
-    EXPECT_LE(std::fabs(static_cast<LD>(t.sin_half_over_angle)) * th, 1.0L + 2.0L * test::eps<T>()) << x;
+    EXPECT_LE(std::fabs(static_cast<LD>(t.sin_half_over_angle)) * th, 1.0L + 2.0L * eps_ld<T>()) << x;
     const LD norm2 = static_cast<LD>(t.cos_half) * static_cast<LD>(t.cos_half) +
                      static_cast<LD>(x) * static_cast<LD>(t.sin_half_over_angle) * static_cast<LD>(t.sin_half_over_angle);
     EXPECT_NEAR(static_cast<double>(norm2), 1.0, static_cast<double>(8 * test::eps<T>())) << x;  // 4 roundings, doubled

@@ -71,8 +71,7 @@ TYPED_TEST(Interop, EigenRoundTripsAndProductsAgree) {
     // The product after conversion: both are 4-term sums of products, each within γ₄|p||q| ≈ 2ε
     // of the exact value per component, so within 2γ₄ = 4ε of each other, relative to |p||q|.
     const Quaternion<T> diff = from_eigen(ep * eq) - p * q;
-    ASSERT_LE(diff.coeffs().cwiseAbs().maxCoeff(), tol<T>(4) * p.norm() * q.norm())
-        << p << " * " << q;
+    ASSERT_LE(diff.coeffs().cwiseAbs().maxCoeff(), tol<T>(4) * p.norm() * q.norm()) << p << " * " << q;
     // The conjugate is exact in both.
     ASSERT_EQ(from_eigen(eq.conjugate()), q.conjugate());
   }

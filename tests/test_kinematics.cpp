@@ -34,6 +34,12 @@ using test::eps;
 using test::kRandomCases;
 using test::tol;
 
+/// ε of T as a long double (for bounds computed in long double without implicit promotion).
+template <class T>
+constexpr LD eps_ld() {
+  return static_cast<LD>(test::eps<T>());
+}
+
 template <class T>
 Quaternion<LD> widen(const Quaternion<T>& q) {
   return q.template cast<LD>();
@@ -69,9 +75,9 @@ TYPED_TEST(KinematicsTest, BodyAndNavigationRatesGiveTheSameDerivative) {
     const Vector3<T> w_n = body_rate_to_nav(q, w_b);
     const Quaternion<T> dq_n = derivative_from_nav_rate(q, w_n);
     const LD scale = widen(w_b).norm();
-    worst_body = std::max(worst_body, diff_norm(widen(dq_b), ref) / (scale * eps<T>()));
-    worst_nav = std::max(worst_nav, diff_norm(widen(dq_n), ref) / (scale * eps<T>()));
-    worst_rate = std::max(worst_rate, (widen(w_n) - w_n_ref).norm() / (scale * eps<T>()));
+    worst_body = std::max(worst_body, diff_norm(widen(dq_b), ref) / (scale * eps_ld<T>()));
+    worst_nav = std::max(worst_nav, diff_norm(widen(dq_n), ref) / (scale * eps_ld<T>()));
+    worst_rate = std::max(worst_rate, (widen(w_n) - w_n_ref).norm() / (scale * eps_ld<T>()));
   }
   std::printf("[ kinematics ] max error / (eps |w|): q_dot body %.2Lf, nav rate %.2Lf, q_dot via nav %.2Lf\n",
               worst_body, worst_nav, worst_rate);
@@ -99,9 +105,9 @@ TYPED_TEST(KinematicsTest, InverseMapsRecoverTheRates) {
     const Vector3<T> b = body_rate_from_derivative(q, derivative_from_body_rate(q, w));
     const Vector3<T> nv = nav_rate_from_derivative(q, derivative_from_nav_rate(q, w));
     const Vector3<T> back = nav_rate_to_body(q, body_rate_to_nav(q, w));
-    worst_b = std::max(worst_b, (widen(b) - widen(w)).norm() / (scale * eps<T>()));
-    worst_n = std::max(worst_n, (widen(nv) - widen(w)).norm() / (scale * eps<T>()));
-    worst_back = std::max(worst_back, (widen(back) - widen(w)).norm() / (scale * eps<T>()));
+    worst_b = std::max(worst_b, (widen(b) - widen(w)).norm() / (scale * eps_ld<T>()));
+    worst_n = std::max(worst_n, (widen(nv) - widen(w)).norm() / (scale * eps_ld<T>()));
+    worst_back = std::max(worst_back, (widen(back) - widen(w)).norm() / (scale * eps_ld<T>()));
   }
   std::printf("[ kinematics ] round trips / (eps |w|): body %.2Lf, nav %.2Lf, nav->body %.2Lf\n", worst_b, worst_n,
               worst_back);
@@ -135,17 +141,17 @@ TYPED_TEST(KinematicsTest, ProductMatricesMatchTheProduct) {
     const Eigen::Matrix<T, 4, 1> op = omega_matrix(w) * q.coeffs();
     exact_l += (lp == (q * p).coeffs()) ? 1 : 0;
     exact_r += (rp == (p * q).coeffs()) ? 1 : 0;
-    worst_l = std::max(worst_l, (lp.template cast<LD>() - (widen(q) * widen(p)).coeffs()).norm() / (pq * eps<T>()));
-    worst_r = std::max(worst_r, (rp.template cast<LD>() - (widen(p) * widen(q)).coeffs()).norm() / (pq * eps<T>()));
+    worst_l = std::max(worst_l, (lp.template cast<LD>() - (widen(q) * widen(p)).coeffs()).norm() / (pq * eps_ld<T>()));
+    worst_r = std::max(worst_r, (rp.template cast<LD>() - (widen(p) * widen(q)).coeffs()).norm() / (pq * eps_ld<T>()));
     const LD wq = widen(w).norm() * widen(q).norm();
     worst_o = std::max(worst_o, (op.template cast<LD>() - (widen(q) * Quaternion<LD>::pure(widen(w))).coeffs()).norm() /
-                                    (wq * eps<T>()));
+                                    (wq * eps_ld<T>()));
     const Eigen::Matrix<T, 4, 1> half_op = T(0.5) * op;
     worst_dot = std::max(worst_dot, (half_op - derivative_from_body_rate(q, w).coeffs()).template cast<LD>().norm() /
-                                        (wq * eps<T>()));
+                                        (wq * eps_ld<T>()));
     const Eigen::Matrix<T, 4, 1> lw = T(0.5) * (left_product_matrix(Quaternion<T>::pure(w)) * q.coeffs());
     worst_lw = std::max(worst_lw, (lw - derivative_from_nav_rate(q, w).coeffs()).template cast<LD>().norm() /
-                                      (wq * eps<T>()));
+                                      (wq * eps_ld<T>()));
   }
   std::printf("[ kinematics ] matrices vs product / (eps |p||q|): L %.2Lf (%d/%d bit-equal to q*p), R %.2Lf (%d/%d), "
               "Omega %.2Lf, Omega/2 vs q_dot %.2Lf, L(w)/2 vs nav q_dot %.2Lf\n",
@@ -170,9 +176,9 @@ TYPED_TEST(KinematicsTest, ProductMatrixIdentities) {
   for (int n = 0; n < kRandomCases; ++n) {
     const Quaternion<T> p = test::random_unit_quaternion<T>(rng), q = test::random_unit_quaternion<T>(rng);
     const Matrix4<T> lq = left_product_matrix(q), rp = right_product_matrix(p);
-    worst_comm = std::max(worst_comm, static_cast<LD>((lq * rp - rp * lq).cwiseAbs().maxCoeff()) / eps<T>());
+    worst_comm = std::max(worst_comm, static_cast<LD>((lq * rp - rp * lq).cwiseAbs().maxCoeff()) / eps_ld<T>());
     worst_orth = std::max(worst_orth, static_cast<LD>((lq.transpose() * lq - Matrix4<T>::Identity()).cwiseAbs().maxCoeff()) /
-                                          eps<T>());
+                                          eps_ld<T>());
     ASSERT_EQ(left_product_matrix(q.conjugate()), lq.transpose());
     ASSERT_EQ(right_product_matrix(p.conjugate()), rp.transpose());
     const Vector3<T> w = test::random_vector<T>(rng, 10.0);

@@ -229,11 +229,12 @@ TYPED_TEST(Map, AliasingIsSafe) {
   m = q0;
   m += m;
   EXPECT_EQ(at_offset_3(x), q0 + q0);
+  QuaternionMap<T>& same = m;  // (spelled through a reference: Clang warns on a literal m -= m)
   m = q0;
-  m -= m;
+  m -= same;
   EXPECT_EQ(at_offset_3(x), Quaternion<T>::zero());
   m = q0;
-  m = m;  // self-assignment through the view
+  m = same;  // self-assignment through the view
   EXPECT_EQ(at_offset_3(x), q0);
   m = m.conjugate() * m;
   EXPECT_EQ(at_offset_3(x), q0.conjugate() * q0);
@@ -252,7 +253,7 @@ TYPED_TEST(Map, AliasingIsSafe) {
   shifted = m;  // writes x(4..7) from x(3..6)
   EXPECT_EQ(Quaternion<T>(x(4), x(5), x(6), x(7)), q0);
   x = make_state(q0);  // restore (the views still point into x)
-  m *= shifted;  // m ← m · shifted, operands overlap the destination
+  m *= shifted;        // m ← m · shifted, operands overlap the destination
   EXPECT_EQ(at_offset_3(x), q0 * Quaternion<T>(q0.x(), q0.y(), q0.z(), T(-4)));
   expect_neighbours_untouched(x);
 }
@@ -268,9 +269,9 @@ TYPED_TEST(Map, MixesWithOwningQuaternionsInEveryOperator) {
     const T s = static_cast<T>(scalar(rng));
     State<T> x = make_state(p);
     T block[4] = {q.w(), q.x(), q.y(), q.z()};
-    const QuaternionMap<T> mp(x.data() + 3);       // a (const object of a) mutable view of p
-    const QuaternionMap<const T> cq(block);         // a const view of q
-    const QuaternionMap<T> mq(block);               // a mutable view of q
+    const QuaternionMap<T> mp(x.data() + 3);  // a (const object of a) mutable view of p
+    const QuaternionMap<const T> cq(block);   // a const view of q
+    const QuaternionMap<T> mq(block);         // a mutable view of q
 
     // Binary operators, every pairing of view and value; the same code, so bit-identical.
     ASSERT_EQ(mp * q, p * q);

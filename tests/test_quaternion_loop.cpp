@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <string>
@@ -40,9 +41,24 @@ using test::eps;
 using test::kRandomCases;
 using test::tol;
 
-// The long runs: 1e7 steps at 10 kHz (1000 s of gyro data).
+// The long runs: 1e7 steps at 10 kHz (1000 s of gyro data) in optimised builds (NDEBUG), where
+// all of this file takes ~6 s. Unoptimised builds (Debug, sanitizers: ~3-6 µs per step) run 1e6
+// steps, and 1e5 for each of the 28 runs of the policy table. Every bound below is written as a
+// function of the number of steps N, so the same assertions hold for both.
+#if defined(NDEBUG)
 constexpr std::int64_t kLongRunSteps = 10000000;
+constexpr std::int64_t kPolicyTableSteps = 10000000;
+#else
+constexpr std::int64_t kLongRunSteps = 1000000;
+constexpr std::int64_t kPolicyTableSteps = 100000;
+#endif
 constexpr double kLoopInterval = 1e-4;  // s, 10 kHz
+
+/// ε of T as a long double (for bounds computed in long double without implicit promotion).
+template <class T>
+constexpr LD eps_ld() {
+  return static_cast<LD>(test::eps<T>());
+}
 
 template <class T>
 const char* scalar_name() {
@@ -141,7 +157,7 @@ TYPED_TEST(LoopStepTest, ExponentialStepIsTheClosedForm) {
     const LD theta = phi.norm();
     // The input φ = dt·ω is rounded in T (½ε relative: up to θε/2 of angle at large θ), the step's
     // terms are within 1.5 ulp (test_half_angle), the product is γ₄ = 2ε: k = 4 + θ/2, in norm.
-    const LD err = (got.template cast<LD>().coeffs() - ref.coeffs()).norm() / ((4 + theta / 2) * eps<T>());
+    const LD err = (got.template cast<LD>().coeffs() - ref.coeffs()).norm() / ((4 + theta / 2) * eps_ld<T>());
     (theta < 0.2L ? worst_small : worst_large) = std::max(theta < 0.2L ? worst_small : worst_large, err);
   }
   std::printf("[ loop step %-11s ] exponential vs closed form: max %.3Lf of the bound (theta < 0.2), %.3Lf (theta up to 20)\n",
@@ -161,14 +177,14 @@ TYPED_TEST(LoopStepTest, HugeStepIsTheClosedForm) {
     const Vector3<T> phi = static_cast<T>(theta) * axis;
     const Quaternion<LD> ref = q.template cast<LD>() * exact_half_exponential(phi.template cast<LD>());
     const LD k = 4 + phi.template cast<LD>().norm() / 2;  // as above: the input's rounding grows with θ
-    EXPECT_LE((apply_rotation_vector(q, phi).template cast<LD>().coeffs() - ref.coeffs()).norm(), k * eps<T>())
+    EXPECT_LE((apply_rotation_vector(q, phi).template cast<LD>().coeffs() - ref.coeffs()).norm(), k * eps_ld<T>())
         << "theta=" << static_cast<double>(theta);
-    EXPECT_LE((integrate_exponential(q, phi, T(1)).template cast<LD>().coeffs() - ref.coeffs()).norm(), k * eps<T>());
+    EXPECT_LE((integrate_exponential(q, phi, T(1)).template cast<LD>().coeffs() - ref.coeffs()).norm(), k * eps_ld<T>());
     if constexpr (std::is_same_v<T, double>) {
       const Eigen::Quaterniond e =
           Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z()) * Eigen::Quaterniond(Eigen::AngleAxisd(phi.norm(), axis));
       const Quaternion<double> got = apply_rotation_vector(q, phi);
-      EXPECT_LE(std::fabs(std::fabs(got.dot(Quaternion<double>(e))) - 1.0), 2 * k * eps<double>()) << theta;
+      EXPECT_LE(std::fabs(std::fabs(got.dot(Quaternion<double>(e))) - 1.0), 2 * k * eps_ld<double>()) << theta;
     }
   }
 }
@@ -185,7 +201,7 @@ TYPED_TEST(LoopStepTest, NavStepIsBodyStepWithConjugatedRate) {
     const T dt = T(kLoopInterval) * T(n % 100 + 1);
     const Quaternion<T> a = integrate_exponential_nav(q, w_n, dt);
     const Quaternion<T> b = integrate_exponential(q, nav_rate_to_body(q, w_n), dt);
-    worst = std::max(worst, (a.template cast<LD>().coeffs() - b.template cast<LD>().coeffs()).norm() / eps<T>());
+    worst = std::max(worst, (a.template cast<LD>().coeffs() - b.template cast<LD>().coeffs()).norm() / eps_ld<T>());
   }
   std::printf("[ loop step %-11s ] nav step vs body step with q* w_n q: max %.2Lf eps\n", scalar_name<T>(), worst);
   // Both are within 4ε of the exact product (previous test, θ ≤ 0.04 rad here), and ω_b = q* ω_n q
@@ -207,7 +223,7 @@ TYPED_TEST(LoopStepTest, FirstOrderStepIsTheLectureFormula) {
     const Vector3<LD> h = (static_cast<LD>(T(T(0.5) * dt))) * w.template cast<LD>();
     const Quaternion<LD> ref = ql + ql * Quaternion<LD>::pure(h);
     worst = std::max(worst, (integrate_first_order(q, w, dt).template cast<LD>().coeffs() - ref.coeffs()).norm() /
-                                (ql.norm() * eps<T>()));
+                                (ql.norm() * eps_ld<T>()));
   }
   std::printf("[ loop step %-11s ] first-order step vs q + q (0, w dt/2): max %.2Lf eps |q|\n", scalar_name<T>(), worst);
   // h = (dt/2)·ω rounded (½ε of a term ≤ |q||h|), a 3-term sum (γ₃) and the final addition (½ε of
@@ -229,11 +245,11 @@ TYPED_TEST(LoopStepTest, RenormalizationFactors) {
     const Quaternion<T> q = (u.template cast<LD>() * std::sqrt(1 + delta)).template cast<T>();
     const LD d = q.template cast<LD>().squared_norm() - 1;
     EXPECT_EQ(renormalized(q, Renormalization::none), q);
-    worst_exact = std::max(worst_exact, norm_error(renormalized(q, Renormalization::exact)) / eps<T>());
+    worst_exact = std::max(worst_exact, norm_error(renormalized(q, Renormalization::exact)) / eps_ld<T>());
     const LD newton = renormalized(q, Renormalization::first_order).template cast<LD>().squared_norm() - 1;
     const LD predicted = -0.75L * d * d + 0.25L * d * d * d;
     // The factor (3 − |q|²)/2 is formed with |q|² (γ₄ = 2ε) and the product rounds: ≈ 4ε on |q|².
-    worst_newton = std::max(worst_newton, std::fabs(newton - predicted) / eps<T>());
+    worst_newton = std::max(worst_newton, std::fabs(newton - predicted) / eps_ld<T>());
   }
   std::printf("[ loop step %-11s ] renormalized: exact | |q|-1 | max %.2Lf eps; first_order |q|^2-1 vs -3d^2/4+d^3/4: max %.2Lf eps\n",
               scalar_name<T>(), worst_exact, worst_newton);
@@ -259,7 +275,7 @@ Quaternion<LD> constant_rate_truth(const Quaternion<T>& q0, const Vector3<T>& w,
   return q0.template cast<LD>() * exact_half_exponential((static_cast<LD>(dt) * static_cast<LD>(k)) * w.template cast<LD>());
 }
 
-// Jordan's exponential loop, constant rate about a fixed axis, 1e7 steps, double, default policy:
+// Jordan's exponential loop, constant rate about a fixed axis, 1e7 steps (kLongRunSteps), double, default policy:
 // matches the closed form to the roundoff floor.
 //
 // Error model (a-priori, checked by the printout): the step d = exp(½ ω dt) is recomputed
@@ -288,7 +304,7 @@ TEST(AttitudeLoopLongRun, ExponentialMatchesClosedFormToRoundoff) {
     loop.update_rate(w, dt);
     if (k % 100000 == 0) {
       const LD err = angle_between(constant_rate_truth(q0, w, dt, k), loop.attitude());
-      const LD bound = static_cast<LD>(k) * xi_par + 2 * xi_perp / theta + 4 * (eps<T>() / 2) * std::sqrt(static_cast<LD>(k));
+      const LD bound = static_cast<LD>(k) * xi_par + 2 * xi_perp / theta + 4 * (eps_ld<T>() / 2) * std::sqrt(static_cast<LD>(k));
       worst = std::max(worst, err);
       worst_ratio = std::max(worst_ratio, err / bound);
     }
@@ -296,11 +312,12 @@ TEST(AttitudeLoopLongRun, ExponentialMatchesClosedFormToRoundoff) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const LD final_err = angle_between(constant_rate_truth(q0, w, dt, kLongRunSteps), loop.attitude());
   const LD final_bound = static_cast<LD>(kLongRunSteps) * xi_par + 2 * xi_perp / theta +
-                         4 * (eps<T>() / 2) * std::sqrt(static_cast<LD>(kLongRunSteps));
-  std::printf("[ loop double ] exponential, w = (0.3, -0.2, 1.0) rad/s, 1e7 steps at 10 kHz, default policy: "
-              "final error %.3Le rad, max %.3Le rad (bound at 1e7: %.3Le; step rounding xi_par %.2Le, xi_perp %.2Le); "
+                         4 * (eps_ld<T>() / 2) * std::sqrt(static_cast<LD>(kLongRunSteps));
+  std::printf("[ loop double ] exponential, w = (0.3, -0.2, 1.0) rad/s, %.0e steps at 10 kHz, default policy: "
+              "final error %.3Le rad, max %.3Le rad (bound at the end: %.3Le; step rounding xi_par %.2Le, xi_perp %.2Le); "
               "| |q|-1 | = %.2Le; %.2f s\n",
-              final_err, worst, final_bound, xi_par, xi_perp, norm_error(loop.attitude()), seconds);
+              static_cast<double>(kLongRunSteps), final_err, worst, final_bound, xi_par, xi_perp,
+              norm_error(loop.attitude()), seconds);
   EXPECT_LE(worst_ratio, 1.0L);
   EXPECT_TRUE(loop.healthy());
 }
@@ -324,16 +341,17 @@ TEST(AttitudeLoopLongRun, FirstOrderErrorMatchesTheory) {
     const LD err = -e.dot(h.normalized());
     const LD leading = n * theta * theta * theta / 12;
     const LD exact = n * (theta - 2 * std::atan(theta / 2));
-    std::printf("[ loop double ] first order (%s every %u), 1e7 steps: error %.6Le rad, theory N theta^3/12 = %.6Le "
+    std::printf("[ loop double ] first order (%s every %u), %.0e steps: error %.6Le rad, theory N theta^3/12 = %.6Le "
                 "(ratio %.9Lf), exact N(theta - 2 atan(theta/2)) = %.6Le (diff %.2Le rad)\n",
-                policy.method == Renormalization::exact ? "exact" : "first_order", policy.every, err, leading,
+                policy.method == Renormalization::exact ? "exact" : "first_order", policy.every,
+                static_cast<double>(kLongRunSteps), err, leading,
                 err / leading, exact, err - exact);
     EXPECT_NEAR(static_cast<double>(err / leading), 1.0, 0.01);  // the issue's 1 %
     // Beyond the issue: against the exact series the difference is the roundoff of the run, which
     // is bounded as for the exponential loop (random walk 4 (ε/2) √N = 1.4e-12 rad) plus the
     // rounding of the normalisation's scaling of q, ≤ ε per renormalisation (it scales
     // components of different sizes, which turns q by up to ε): N/every · ε.
-    const LD bound = 4 * (eps<T>() / 2) * std::sqrt(n) + n / policy.every * eps<T>();
+    const LD bound = 4 * (eps_ld<T>() / 2) * std::sqrt(n) + n / policy.every * eps_ld<T>();
     EXPECT_LE(std::fabs(err - exact), bound);
     EXPECT_TRUE(is_unit(loop.attitude(), 1e-12));
   }
@@ -356,14 +374,15 @@ TEST(AttitudeLoopLongRun, FloatDefaultPolicyHoldsTheNorm) {
     worst_fo = std::max(worst_fo, std::fabs(std::sqrt(b.squared_norm()) - 1));
   }
   const LD err_exp = angle_between(constant_rate_truth(q0, w, dt, kLongRunSteps), exp_loop.attitude());
-  std::printf("[ loop float ] default policy (first_order every 8), 1e7 steps: max | |q|-1 | %.3e (exponential), "
-              "%.3e (first order); exponential angle error %.3Le rad\n",
-              worst_exp, worst_fo, err_exp);
+  const LD err_fo = angle_between(constant_rate_truth(q0, w, dt, kLongRunSteps), fo_loop.attitude());
+  std::printf("[ loop float ] default policy (first_order every 8), %.0e steps: max | |q|-1 | %.3e (exponential), "
+              "%.3e (first order); angle error %.3Le rad (exponential), %.3Le rad (first order)\n",
+              static_cast<double>(kLongRunSteps), worst_exp, worst_fo, err_exp, err_fo);
   EXPECT_LE(worst_exp, 1e-6);
   EXPECT_LE(worst_fo, 1e-6);
 }
 
-// Each renormalisation policy's norm drift, max over 1e7 steps of | |q| − 1 |, for both
+// Each renormalisation policy's norm drift, max over 1e7 steps (kPolicyTableSteps) of | |q| − 1 |, for both
 // integrators in float and double (printed for the README). Predictions:
 //   * none, first order: |q| = (1 + |h|²)^{N/2} exactly (|1 + h| = sqrt(1 + |h|²), h = ½ φ), up to
 //     the products' rounding, a random walk ≤ 4 (ε/2) √N relative;
@@ -407,8 +426,8 @@ void check_policies() {
   const LD growth_exp = d.norm() - 1;  // per step, systematic
   const Vector3<LD> h = static_cast<LD>(T(T(0.5) * dt)) * w.template cast<LD>();
   const LD growth_fo = std::sqrt(1 + h.squaredNorm()) - 1;  // per step, exact
-  const LD n = static_cast<LD>(kLongRunSteps);
-  const LD walk = 4 * (eps<T>() / 2) * std::sqrt(n);
+  const LD n = static_cast<LD>(kPolicyTableSteps);
+  const LD walk = 4 * (eps_ld<T>() / 2) * std::sqrt(n);
   const RenormalizationPolicy policies[] = {
       {Renormalization::none, 1},        {Renormalization::exact, 1},       {Renormalization::exact, 8},
       {Renormalization::exact, 64},      {Renormalization::first_order, 1}, {Renormalization::first_order, 8},
@@ -416,20 +435,20 @@ void check_policies() {
   for (const Integrator integrator : {Integrator::exponential, Integrator::first_order}) {
     const LD s = integrator == Integrator::exponential ? growth_exp : growth_fo;
     for (const RenormalizationPolicy& p : policies) {
-      const PolicyRun<T> r = run_policy<T>(integrator, p, kLongRunSteps);
+      const PolicyRun<T> r = run_policy<T>(integrator, p, kPolicyTableSteps);
       const char* method = p.method == Renormalization::none    ? "none"
                            : p.method == Renormalization::exact ? "exact"
                                                                 : "first_order";
-      std::printf("[ policy %-6s ] %-11s %-11s every %2u: max | |q|-1 | over 1e7 steps = %.3e (final %+.3e)",
+      std::printf("[ policy %-6s ] %-11s %-11s every %2u: max | |q|-1 | over %.0e steps = %.3e (final %+.3e)",
                   scalar_name<T>(), integrator == Integrator::exponential ? "exponential" : "first-order", method,
-                  p.every, r.max_norm_error, r.final_norm_error);
+                  p.every, static_cast<double>(kPolicyTableSteps), r.max_norm_error, r.final_norm_error);
       if (p.method == Renormalization::none) {
         const LD predicted = std::exp(n * std::log1p(s)) - 1;  // (1 + s)^N − 1
         std::printf("; predicted (1+s)^N - 1 = %+.3Le, s = %.3Le per step\n", predicted, s);
         // Relative to |q| the random walk is ≤ walk·(1 + predicted).
         EXPECT_LE(std::fabs(static_cast<LD>(r.final_norm_error) - predicted), walk * (2 + predicted));
       } else {
-        const LD bound = static_cast<LD>(p.every) * (std::fabs(s) + 2 * eps<T>()) + 2 * eps<T>();
+        const LD bound = static_cast<LD>(p.every) * (std::fabs(s) + 2 * eps_ld<T>()) + 2 * eps_ld<T>();
         std::printf("; bound n(|s| + 2eps) + 2eps = %.3Le\n", bound);
         EXPECT_LE(static_cast<LD>(r.max_norm_error), bound);
       }
@@ -452,7 +471,7 @@ TEST(AttitudeLoop, NavRateEqualsBodyRateWithConjugatedRate) {
   const Vector3<T> w_n(-0.7, 0.4, 0.25);
   const T dt = T(kLoopInterval);
   AttitudeLoop<T> nav(q0), body(q0);
-  const std::int64_t steps = 1000000;
+  const std::int64_t steps = kLongRunSteps / 10;  // 1e6 (1e5 unoptimised)
   LD worst_pair = 0, worst_truth = 0;
   for (std::int64_t k = 1; k <= steps; ++k) {
     nav.update_nav_rate(w_n, dt);
@@ -464,15 +483,15 @@ TEST(AttitudeLoop, NavRateEqualsBodyRateWithConjugatedRate) {
       worst_truth = std::max(worst_truth, angle_between(truth, nav.attitude()));
     }
   }
-  std::printf("[ loop double ] nav rate, 1e6 steps: nav vs body-with-q*w_n*q max %.3Le rad; nav vs exp(w_n t/2) q0 max %.3Le rad\n",
-              worst_pair, worst_truth);
+  std::printf("[ loop double ] nav rate, %.0e steps: nav vs body-with-q*w_n*q max %.3Le rad; nav vs exp(w_n t/2) q0 max %.3Le rad\n",
+              static_cast<double>(steps), worst_pair, worst_truth);
   // Roundoff random walks, 4 (ε/2) √N each (see ExponentialMatchesClosedFormToRoundoff); the body
   // loop's ω_b = q* ω_n q adds 5ε|ω| per step of rate error, i.e. 5ε θ of angle, random: 4·5εθ√N.
   const LD n = static_cast<LD>(steps);
   const LD theta = static_cast<LD>(dt) * w_n.cast<LD>().norm();
-  const LD walk = 4 * (eps<T>() / 2) * std::sqrt(n);
-  EXPECT_LE(worst_truth, walk + n * 2 * eps<T>() * theta);  // + systematic step rounding, ≤ 2εθ per step
-  EXPECT_LE(worst_pair, 2 * walk + 4 * 5 * eps<T>() * theta * std::sqrt(n) + 2 * n * 2 * eps<T>() * theta);
+  const LD walk = 4 * (eps_ld<T>() / 2) * std::sqrt(n);
+  EXPECT_LE(worst_truth, walk + n * 2 * eps_ld<T>() * theta);  // + systematic step rounding, ≤ 2εθ per step
+  EXPECT_LE(worst_pair, 2 * walk + 4 * 5 * eps_ld<T>() * theta * std::sqrt(n) + 2 * n * 2 * eps_ld<T>() * theta);
 }
 
 // The increment paths on a fixed axis (all cross products vanish): every coning correction is
@@ -490,29 +509,35 @@ TEST(AttitudeLoop, IncrementPathsOnAFixedAxisAreExact) {
   for (int k = 0; k < samples; k += 3) three.update_increments(inc, inc, inc);
   for (int k = 0; k < samples; ++k) rv.update_rotation_vector(inc);
   const Quaternion<LD> truth = q0.cast<LD>() * exact_half_exponential(static_cast<LD>(samples) * inc.cast<LD>());
-  const LD walk = 4 * (eps<T>() / 2) * std::sqrt(static_cast<LD>(samples));
-  const LD systematic = samples * 2 * eps<T>() * 1.5e-4L;  // the step's rounding, ≤ 2εθ
+  const LD walk = 4 * (eps_ld<T>() / 2) * std::sqrt(static_cast<LD>(samples));
+  const LD systematic = samples * 2 * eps_ld<T>() * 1.5e-4L;  // the step's rounding, ≤ 2εθ
   EXPECT_LE(angle_between(truth, one.attitude()), walk + systematic);
   EXPECT_LE(angle_between(truth, two.attitude()), walk + systematic);
   EXPECT_LE(angle_between(truth, three.attitude()), walk + systematic);
   EXPECT_LE(angle_between(truth, rv.attitude()), walk + systematic);
-  // update_increment(Δθ) is apply_rotation_vector(q, Δθ + (1/12) Δθ_prev × Δθ) and forgets Δθ_prev on reset.
+  // update_increment(Δθ) is apply_rotation_vector(q, Δθ + (1/12) Δθ_prev × Δθ) and forgets Δθ_prev on
+  // reset. The same formula on two code paths is compared to 4ε, not bit for bit: clang contracts
+  // a·b + c into fmuladd, which it evaluates fused when it constant-folds and unfused at run time
+  // (no FMA in baseline x86-64), ≤ 1 rounding per term apart. The coning terms are ~1e-6 here, far
+  // above that, so a missing or wrong previous increment fails these.
   const Vector3<T> a(1e-3, -2e-3, 0.5e-3), b(-0.4e-3, 1e-3, 2e-3);
+  const T near = tol<T>(4);
   AttitudeLoop<T> loop(q0, {Renormalization::none, 1});
   loop.update_increment(a);
-  EXPECT_EQ(loop.attitude(), apply_rotation_vector(q0, a));  // zero previous increment
+  EXPECT_LE(test::max_abs_diff(loop.attitude(), apply_rotation_vector(q0, a)), near);  // zero previous increment
   const Quaternion<T> after_a = loop.attitude();
   loop.update_increment(b);
-  EXPECT_EQ(loop.attitude(), apply_rotation_vector(after_a, coning_one_plus_previous(a, b)));
+  EXPECT_LE(test::max_abs_diff(loop.attitude(), apply_rotation_vector(after_a, coning_one_plus_previous(a, b))), near);
+  EXPECT_GT(test::max_abs_diff(loop.attitude(), apply_rotation_vector(after_a, b)), 100 * near);  // the correction matters
   loop.reset(q0);
   loop.update_increment(b);
-  EXPECT_EQ(loop.attitude(), apply_rotation_vector(q0, b));
+  EXPECT_LE(test::max_abs_diff(loop.attitude(), apply_rotation_vector(q0, b)), near);
   loop.reset(q0);
   loop.update_increments(a, b);
-  EXPECT_EQ(loop.attitude(), apply_rotation_vector(q0, coning_two_sample(a, b)));
+  EXPECT_LE(test::max_abs_diff(loop.attitude(), apply_rotation_vector(q0, coning_two_sample(a, b))), near);
   loop.reset(q0);
   loop.update_increments(a, b, a);
-  EXPECT_EQ(loop.attitude(), apply_rotation_vector(q0, coning_three_sample(a, b, a)));
+  EXPECT_LE(test::max_abs_diff(loop.attitude(), apply_rotation_vector(q0, coning_three_sample(a, b, a))), near);
 }
 
 // The policy schedule: with first_order every 8 from a non-unit start, the 8th update applies the
@@ -529,7 +554,10 @@ TEST(AttitudeLoop, PolicyIsAppliedEveryNthUpdate) {
     ASSERT_EQ(loop.attitude(), q0) << k;
   }
   loop.update_rate(zero, 1.0);
-  EXPECT_EQ(loop.attitude(), q0 * renormalization_factor(q0, Renormalization::first_order));
+  // q0 ⊗ (d g) with d = 1 exactly: q0 g, to the rounding of the product (4ε, as above).
+  EXPECT_LE(test::max_abs_diff(loop.attitude(), q0 * renormalization_factor(q0, Renormalization::first_order)),
+            tol<double>(4));
+  EXPECT_LT(loop.attitude().norm(), 1.0001);  // (3 − 1.0201)/2 · 1.01 = 0.99985
   AttitudeLoop<T> zero_every(q0, {Renormalization::exact, 0});  // 0 is taken as 1
   EXPECT_EQ(zero_every.policy().every, 1u);
   zero_every.update_rate(zero, 1.0);
@@ -574,11 +602,13 @@ TYPED_TEST(LoopBadInputTest, NonFiniteInputMakesItUnhealthyAndResetRecovers) {
       loop.reset(q0);
       EXPECT_TRUE(loop.healthy());
       EXPECT_EQ(loop.attitude(), q0);
-      // The previous increment was forgotten: the first increment after reset is uncorrected.
+      // The previous increment was forgotten: the first increment after reset is uncorrected (a
+      // NaN previous increment would make it NaN).
       loop.update_increment(good * dt);
+      EXPECT_TRUE(loop.healthy());
       AttitudeLoop<T> fresh(q0);
       fresh.update_increment(good * dt);
-      EXPECT_EQ(loop.attitude(), fresh.attitude());
+      EXPECT_LE(test::max_abs_diff(loop.attitude(), fresh.attitude()), tol<T>(4));  // 4ε: see IncrementPaths
     }
   }
   // reset() to a non-finite attitude is reported too.
@@ -603,13 +633,21 @@ TEST(AttitudeLoop, IsAPlainValue) {
   static_assert(noexcept(std::declval<AttitudeLoop<double>&>().update_increments(std::declval<V>(), std::declval<V>(),
                                                                                  std::declval<V>())));
   static_assert(noexcept(std::declval<AttitudeLoop<double>&>().update_rotation_vector(std::declval<V>())));
+  // Copies (and memcpy) carry the whole state, the previous increment included: after u1, a copy
+  // fed u2 matches the original fed u2, where a lost u1 would differ by (1/12) u1 × u2 ≈ 1e-5.
+  const Vector3<double> u1(1e-2, -2e-2, 0.5e-2), u2(-0.4e-2, 1e-2, 2e-2);
   AttitudeLoop<double> a;
   a.update_rate(Vector3<double>(1, 2, 3), 0.01);
-  const AttitudeLoop<double> b = a;  // copies carry the whole state
-  a.update_increment(Vector3<double>(1e-3, 0, 0));
-  AttitudeLoop<double> c = b;
-  c.update_increment(Vector3<double>(1e-3, 0, 0));
-  EXPECT_EQ(a.attitude(), c.attitude());
+  a.update_increment(u1);
+  const AttitudeLoop<double> b = a;
+  AttitudeLoop<double> c;
+  std::memcpy(static_cast<void*>(&c), &b, sizeof b);
+  a.update_increment(u2);
+  c.update_increment(u2);
+  AttitudeLoop<double> lost(b.attitude());
+  lost.update_increment(u2);
+  EXPECT_LE(test::max_abs_diff(a.attitude(), c.attitude()), tol<double>(4));  // 4ε: see IncrementPaths
+  EXPECT_GT(test::max_abs_diff(a.attitude(), lost.attitude()), 1e-6);
 }
 
 #if defined(HAMILTON_HAVE_CERES_JET)
@@ -638,7 +676,7 @@ TEST(AttitudeLoopJet, StepDerivatives) {
       // Central difference: truncation |∂³| h²/6 ≤ dt³ h² (the step's third derivative in ω is
       // O(dt³)) ≈ 1e-18, rounding ε_ld/h ≈ 1e-13; the Jet is exact to a few ε·dt (polynomial
       // path: its truncated derivative, ≤ 125ε relative at θ² = 0.04, test_half_angle): 1e-12·dt.
-      EXPECT_LE((jd.cast<LD>() - fd.coeffs()).norm(), 1e-12L * dt + 1e-12L) << "w0 " << w0.transpose() << " i " << i;
+      EXPECT_LE((jd.cast<LD>() - fd.coeffs()).norm(), 1e-12L * static_cast<LD>(dt) + 1e-12L) << "w0 " << w0.transpose() << " i " << i;
       if (w0.isZero()) {  // exactly q ⊗ (0, ½ dt eᵢ)
         Vector3<double> e = Vector3<double>::Zero();
         e[i] = 0.5 * dt;

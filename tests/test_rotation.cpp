@@ -152,7 +152,7 @@ TYPED_TEST(Rotation, RotateInverse) {
       const V3<T> a = rotate_inverse(q, v);
       const Real e = rel_diff(a, (to_eigen(q).conjugate() * v).template cast<Real>(), nv);
       eig.add(e);
-      ASSERT_LE(e, tol<T>(2)) << q;  // Eigen's formula on the conjugate: bitwise up to FMA contraction
+      ASSERT_LE(e, tol<T>(2)) << q;            // Eigen's formula on the conjugate: bitwise up to FMA contraction
       ASSERT_EQ(a, rotate(q.conjugate(), v));  // the definition, exactly (negation is exact)
       // (I + s²(Uᵀ − I))(I + s²(U − I)) = I + (s⁴ − s²)(2I − U − Uᵀ): ≤ 4ε|v| from |q|² − 1 ≤ ε,
       // plus the rounding of two rotations, ≤ 4ε|v| each.
@@ -204,7 +204,7 @@ TYPED_TEST(Rotation, CheckedRotate) {
   const auto ok = checked_rotate(q, v);
   ASSERT_TRUE(ok.has_value());
   EXPECT_EQ(*ok, rotate(q, v));
-  EXPECT_FALSE(checked_rotate(q * T(1.001), v).has_value());         // not unit
+  EXPECT_FALSE(checked_rotate(q * T(1.001), v).has_value());          // not unit
   EXPECT_TRUE(checked_rotate(q * T(1.001), v, T(0.01)).has_value());  // within a caller's tolerance
   EXPECT_FALSE(checked_rotate(Quaternion<T>::zero(), v).has_value());
   EXPECT_FALSE(checked_rotate(Quaternion<T>(nan, T(0), T(0), T(0)), v).has_value());
@@ -330,7 +330,7 @@ TYPED_TEST(Rotation, ConjugateOfAProductWorksLikeMatrices) {
     for (const auto& q : *set) {
       const Quaternion<T> p = test::random_unit_quaternion<T>(rng);
       // The same four products per component, summed in another order: ≤ 3 roundings of terms ≤ 1.
-      const Real ec = test::max_abs_diff((p * q).conjugate(), q.conjugate() * p.conjugate());
+      const Real ec = static_cast<Real>(test::max_abs_diff((p * q).conjugate(), q.conjugate() * p.conjugate()));
       conj.add(ec);
       ASSERT_LE(ec, tol<T>(3)) << p << " " << q;
       // R(p q) = R(p) R(q). Each factor's entries are within 4ε of its exact rotation (2ε from
@@ -356,7 +356,7 @@ TYPED_TEST(Rotation, RelativeRotationBetweenAttitudes) {
     const Quaternion<T> q_ab = relative_rotation(q_na, q_nb);
     ASSERT_EQ(q_ab, q_na.conjugate() * q_nb);
     // q_na q_na* q_nb = |q_na|² q_nb: ≤ ε from |q_na|² − 1, two products ≤ 2ε each.
-    const Real e = test::max_abs_diff(q_na * q_ab, q_nb);
+    const Real e = static_cast<Real>(test::max_abs_diff(q_na * q_ab, q_nb));
     err.add(e);
     ASSERT_LE(e, tol<T>(6));
     // v_a = q_ab v_b, and through the navigation frame: v_a = q_na* (q_nb v_b).
@@ -418,13 +418,13 @@ TYPED_TEST(Rotation, CanonicalSignAndTieRule) {
   using Q = Quaternion<T>;
   EXPECT_EQ(canonical(Q(T(-0.5), T(0.5), T(-0.5), T(0.5))), Q(T(0.5), T(-0.5), T(0.5), T(-0.5)));
   EXPECT_EQ(canonical(Q(T(0.5), T(-0.5), T(-0.5), T(-0.5))), Q(T(0.5), T(-0.5), T(-0.5), T(-0.5)));
-  EXPECT_EQ(canonical(Q(T(0), T(-1), T(2), T(3))), Q(T(0), T(1), T(-2), T(-3)));   // first non-zero: x
-  EXPECT_EQ(canonical(Q(T(0), T(0), T(-1), T(0))), Q(T(0), T(0), T(1), T(0)));      // then y
-  EXPECT_EQ(canonical(Q(T(0), T(0), T(0), T(-1))), Q(T(0), T(0), T(0), T(1)));      // then z
-  EXPECT_EQ(canonical(Q(T(0), T(0), T(1), T(-1))), Q(T(0), T(0), T(1), T(-1)));     // already
+  EXPECT_EQ(canonical(Q(T(0), T(-1), T(2), T(3))), Q(T(0), T(1), T(-2), T(-3)));  // first non-zero: x
+  EXPECT_EQ(canonical(Q(T(0), T(0), T(-1), T(0))), Q(T(0), T(0), T(1), T(0)));    // then y
+  EXPECT_EQ(canonical(Q(T(0), T(0), T(0), T(-1))), Q(T(0), T(0), T(0), T(1)));    // then z
+  EXPECT_EQ(canonical(Q(T(0), T(0), T(1), T(-1))), Q(T(0), T(0), T(1), T(-1)));   // already
   EXPECT_EQ(canonical(Q(T(-1), T(0), T(0), T(0))), Q::identity());
   EXPECT_EQ(canonical(Q::zero()), Q::zero());
-  EXPECT_EQ(canonical(Q(-T(0), T(1), T(0), T(0))), Q(T(0), T(1), T(0), T(0)));     // −0 counts as 0
+  EXPECT_EQ(canonical(Q(-T(0), T(1), T(0), T(0))), Q(T(0), T(1), T(0), T(0)));  // −0 counts as 0
   const T nan = std::numeric_limits<T>::quiet_NaN();
   EXPECT_TRUE(std::isnan(canonical(Q(nan, T(1), T(0), T(0))).w()));
   // On every test rotation: ±q, w ≥ 0, idempotent, the tie rule when w = 0.
@@ -522,7 +522,7 @@ TYPED_TEST(Rotation, SameRotation) {
     };
     EXPECT_TRUE(same_rotation(q, q));
     EXPECT_TRUE(same_rotation(q, -q));
-    EXPECT_TRUE(same_rotation(q, q * T(3)));                       // scale does not matter
+    EXPECT_TRUE(same_rotation(q, q * T(3)));                                           // scale does not matter
     EXPECT_TRUE(same_rotation(q, turn(0.25L * static_cast<Real>(tol_rad)), tol_rad));  // inside the tolerance
     EXPECT_FALSE(same_rotation(q, turn(4.0L * static_cast<Real>(tol_rad)), tol_rad));  // outside it
     EXPECT_TRUE(same_rotation(q, -turn(0.1L), T(0.11)));

@@ -66,7 +66,8 @@ std::vector<T> test_angles(Rng& rng) {
     a.push_back(static_cast<T>(test::small_angle(rng)));
     a.push_back(static_cast<T>(pi() - test::small_angle(rng)));
   }
-  for (const T x : {T(0), T(-0.0), static_cast<T>(pi()), static_cast<T>(-pi()), static_cast<T>(pi() / 2)}) a.push_back(x);
+  for (const T x : {T(0), T(-0.0), static_cast<T>(pi()), static_cast<T>(-pi()), static_cast<T>(pi() / 2)})
+    a.push_back(x);
   return a;
 }
 
@@ -84,7 +85,8 @@ TYPED_TEST(AxisAngleTest, FromAxisAngleMatchesEigenAndReference) {
     const Quaternion<T> q = from_axis_angle(n, angle);
     // Eigen: the same cos and sin of angle/2 (0.5·angle is angle/2 exactly); we also divide by
     // |n| = 1 ± ε/2, which moves the vector part by ≤ 1ε.
-    const Real ee = test::max_abs_diff(q, from_eigen(Eigen::Quaternion<T>(Eigen::AngleAxis<T>(angle, n))));
+    const Real ee =
+        static_cast<Real>(test::max_abs_diff(q, from_eigen(Eigen::Quaternion<T>(Eigen::AngleAxis<T>(angle, n)))));
     eig.add(ee);
     ASSERT_LE(ee, tol<T>(2)) << angle << " " << n.transpose();
     // Reference: cos(θ/2), sin(θ/2) n/|n| in long double. cos ≤ 1 ulp; the vector part ≤ 1 ulp
@@ -168,7 +170,8 @@ TYPED_TEST(AxisAngleTest, ToAxisAngleMatchesEigenAndReference) {
       const Eigen::AngleAxis<T> e(to_eigen(q));
       const Real angle = static_cast<Real>(aa.angle);
       // Eigen: the same 2 atan2(|q⃗|, |w|), but with stableNorm below |q⃗| < ε (≤ 1 ulp apart).
-      const Real ea = angle == 0 ? static_cast<Real>(e.angle()) : std::abs(angle - static_cast<Real>(e.angle())) / angle;
+      const Real ea =
+          angle == 0 ? static_cast<Real>(e.angle()) : std::abs(angle - static_cast<Real>(e.angle())) / angle;
       eig_angle.add(ea);
       ASSERT_LE(ea, tol<T>(2)) << q;
       // Eigen's axis is q⃗/|q⃗| with the sign of w; at w = 0 it keeps q⃗'s sign where we take the
@@ -210,7 +213,8 @@ TYPED_TEST(AxisAngleTest, RoundTripQuaternionAxisAngleQuaternion) {
       // At w = 0 from_axis_angle(π_T) has w = cos(π_T/2) = ±(π_T − π)/2, either sign (float's π_T
       // is above π): up to sign where |w| is at that level.
       const Quaternion<T> c = canonical(q);
-      const Real e = std::abs(c.w()) > tol<T>(8) ? static_cast<Real>(test::max_abs_diff(back, c)) : test::sign_free_diff(back, c);
+      const Real e =
+          std::abs(c.w()) > tol<T>(8) ? static_cast<Real>(test::max_abs_diff(back, c)) : test::sign_free_diff(back, c);
       err.add(e);
       ASSERT_LE(e, tol<T>(7)) << q << " -> " << back;
     }
@@ -219,7 +223,8 @@ TYPED_TEST(AxisAngleTest, RoundTripQuaternionAxisAngleQuaternion) {
 
 TYPED_TEST(AxisAngleTest, ToAxisAngleIsAccurateAndContinuousForTinyAngles) {
   using T = TypeParam;
-  MaxError<T> err(std::string("to_axis_angle relative angle error, theta = 1 .. min normal, ") + test::scalar_name<T>());
+  MaxError<T> err(std::string("to_axis_angle relative angle error, theta = 1 .. min normal, ") +
+                  test::scalar_name<T>());
   // θ from 1 down past the point where |q⃗|² underflows (|q⃗| < √min: the rescaled branch) to
   // near the smallest normal number of T. An axis with no small component keeps every component
   // of q⃗ a normal number down there.
@@ -312,7 +317,8 @@ TYPED_TEST(AxisAngleTest, FromTwoVectorsRandomDirections) {
   auto rng = test::make_rng();
   MaxError<T> map(std::string("from_two_vectors: R(q) a/|a| - b/|b|, ") + test::scalar_name<T>());
   MaxError<T> angle_err(std::string("from_two_vectors: angle vs long double angle(a, b), ") + test::scalar_name<T>());
-  MaxError<T> eig(std::string("from_two_vectors vs Eigen FromTwoVectors (angle < pi - 0.1), ") + test::scalar_name<T>());
+  MaxError<T> eig(std::string("from_two_vectors vs Eigen FromTwoVectors (angle < pi - 0.1), ") +
+                  test::scalar_name<T>());
   std::uniform_real_distribution<double> e(-3.0, 3.0);
   for (int i = 0; i < test::kRandomCases; ++i) {
     const V3<T> a = static_cast<T>(std::pow(10.0, e(rng))) * test::random_unit_vector<T>(rng);
@@ -334,14 +340,14 @@ TYPED_TEST(AxisAngleTest, FromTwoVectorsRandomDirections) {
     // q⃗ ∥ a × b: the plane of a and b is known to the rounding of â, b̂ (≤ 2ε in c = â × h),
     // i.e. to 2ε/|h| = ε/cos(φ/2) in direction (ill-conditioned towards antiparallel).
     const V3R c = ar.cross(br).normalized();
-    ASSERT_LE(q.vec().template cast<Real>().cross(c).norm(), tol<T>(4) / std::cos(ref / 2));
+    ASSERT_LE(q.vec().template cast<Real>().cross(c).norm(), static_cast<Real>(tol<T>(4)) / std::cos(ref / 2));
     if (ref < pi() - 0.1L) {
       // Eigen's FromTwoVectors: w = s/2, q⃗ = (â × b̂)/s with s = √(2(1 + â·b̂)) and no final
       // normalisation, so the ≤ 2ε error of â·b̂ becomes ≤ ε/(1 + cos φ) in its components;
       // ours is within 8ε (above).
-      const Real ee = test::max_abs_diff(q, from_eigen(Eigen::Quaternion<T>::FromTwoVectors(a, b)));
+      const Real ee = static_cast<Real>(test::max_abs_diff(q, from_eigen(Eigen::Quaternion<T>::FromTwoVectors(a, b))));
       eig.add(ee);
-      ASSERT_LE(ee, tol<T>(8) + tol<T>(2) / (1 + std::cos(ref)));
+      ASSERT_LE(ee, static_cast<Real>(tol<T>(8)) + static_cast<Real>(tol<T>(2)) / (1 + std::cos(ref)));
     }
   }
 }

@@ -122,7 +122,8 @@ TYPED_TEST(RotationMatrix, ToRotationMatrixOfSpecialQuaternions) {
   // Non-unit q = s·u gives I + s²(R(u) − I), not a rotation (documented).
   const Quaternion<T> u = Quaternion<T>(T(1), T(2), T(3), T(4)).normalized();
   const M3<T> expected = M3<T>::Identity() + T(4) * (to_rotation_matrix(u) - M3<T>::Identity());
-  EXPECT_LE((to_rotation_matrix(u * T(2)) - expected).cwiseAbs().maxCoeff(), tol<T>(24));  // 4× the 4ε + 2ε of each side
+  EXPECT_LE((to_rotation_matrix(u * T(2)) - expected).cwiseAbs().maxCoeff(),
+            tol<T>(24));  // 4× the 4ε + 2ε of each side
   const T nan = std::numeric_limits<T>::quiet_NaN();
   EXPECT_TRUE(to_rotation_matrix(Quaternion<T>(nan, T(0), T(0), T(0))).array().isNaN().any());
   EXPECT_TRUE(to_rotation_matrix(Quaternion<T>(T(1), nan, T(0), T(0))).array().isNaN().any());
@@ -161,7 +162,8 @@ TYPED_TEST(RotationMatrix, FromRotationMatrixMatchesEigenAndReference) {
 
 TYPED_TEST(RotationMatrix, RoundTripQuaternionMatrixQuaternion) {
   using T = TypeParam;
-  MaxError<T> err(std::string("from_rotation_matrix(to_rotation_matrix(q)) vs canonical(q), ") + test::scalar_name<T>());
+  MaxError<T> err(std::string("from_rotation_matrix(to_rotation_matrix(q)) vs canonical(q), ") +
+                  test::scalar_name<T>());
   for (const auto& [name, set] : this->sets().all()) {
     SCOPED_TRACE(name);
     for (const auto& q : *set) {

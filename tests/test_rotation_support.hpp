@@ -143,9 +143,7 @@ class MaxError {
   }
   Real value() const { return max_; }
   Real in_eps() const { return max_ / static_cast<Real>(eps<T>()); }
-  ~MaxError() {
-    std::printf("[ max error ] %-60s %10.3Lg eps\n", what_.c_str(), in_eps());
-  }
+  ~MaxError() { std::printf("[ max error ] %-60s %10.3Lg eps\n", what_.c_str(), in_eps()); }
 
  private:
   std::string what_;

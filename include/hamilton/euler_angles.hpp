@@ -1,8 +1,8 @@
 #pragma once
 // Euler and Tait–Bryan angles <-> unit quaternions: all 12 axis sequences, intrinsic and
-// extrinsic, named explicitly at every call (lecture section 2.7.4: "no gimbal lock at the
-// Euler angle singularity" is a property of the quaternion, not of the angles; see
-// examples/gimbal_lock.cpp).
+// extrinsic, named explicitly at every call. Lecture 2.7.4 (rotations as unit quaternions) and
+// its opening "Why use 'em?": "No gimbal lock at Euler angle singularity" is a property of the
+// quaternion, not of the angles; examples/gimbal_lock.cpp shows it.
 //
 // Semantics. q_a(θ) = cos(θ/2) + â sin(θ/2) is the rotation by θ about the unit axis a (active,
 // right-handed, radians). For a sequence "ABC" and angles (α, β, γ), in the user's order:
@@ -69,7 +69,7 @@
 //                       (periodic), |angle| ≫ 1 loses accuracy like sin/cos do.
 //   to_euler_angles     non-unit q: the angles of q/|q| (no normalisation needed). NaN in any
 //                       component: all three angles NaN. Zero q: a finite, meaningless triple
-//                       (the branch-free formulas cannot tell); ±Inf components: unspecified
+//                       (no branch is spent on telling it apart); ±Inf components: unspecified
 //                       (finite or NaN). checked_to_euler_angles returns std::nullopt for zero,
 //                       non-finite, or over/underflowing |q|².
 //
@@ -92,9 +92,19 @@ namespace hamilton {
 /// what intrinsic and extrinsic make of them).
 enum class EulerSequence : unsigned char {
   // Tait–Bryan (Cardan): three distinct axes.
-  XYZ, XZY, YXZ, YZX, ZXY, ZYX,
+  XYZ,
+  XZY,
+  YXZ,
+  YZX,
+  ZXY,
+  ZYX,
   // Proper Euler: the first axis is repeated last.
-  XYX, XZX, YXY, YZY, ZXZ, ZYZ
+  XYX,
+  XZX,
+  YXY,
+  YZY,
+  ZXZ,
+  ZYZ
 };
 
 /// Intrinsic: each rotation about the axes moved by the previous ones (q = q_A q_B q_C).
@@ -103,21 +113,11 @@ enum class EulerFrame : unsigned char { intrinsic, extrinsic };
 
 /// The three axes of a sequence, 0 = x, 1 = y, 2 = z, in the order the angles are given.
 constexpr std::array<int, 3> euler_sequence_axes(EulerSequence sequence) noexcept {
-  switch (sequence) {
-    case EulerSequence::XYZ: return {0, 1, 2};
-    case EulerSequence::XZY: return {0, 2, 1};
-    case EulerSequence::YXZ: return {1, 0, 2};
-    case EulerSequence::YZX: return {1, 2, 0};
-    case EulerSequence::ZXY: return {2, 0, 1};
-    case EulerSequence::ZYX: return {2, 1, 0};
-    case EulerSequence::XYX: return {0, 1, 0};
-    case EulerSequence::XZX: return {0, 2, 0};
-    case EulerSequence::YXY: return {1, 0, 1};
-    case EulerSequence::YZY: return {1, 2, 1};
-    case EulerSequence::ZXZ: return {2, 0, 2};
-    case EulerSequence::ZYZ: return {2, 1, 2};
-  }
-  return {0, 1, 2};  // unreachable for a valid enumerator
+  constexpr int axes[12][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0},
+                               {0, 1, 0}, {0, 2, 0}, {1, 0, 1}, {1, 2, 1}, {2, 0, 2}, {2, 1, 2}};
+  const auto k = static_cast<unsigned>(sequence);
+  if (k >= 12) return {0, 1, 2};  // not an enumerator
+  return {axes[k][0], axes[k][1], axes[k][2]};
 }
 
 /// True for the proper Euler sequences (first axis = last axis), false for Tait–Bryan.
@@ -128,21 +128,10 @@ constexpr bool is_proper_euler(EulerSequence sequence) noexcept {
 
 /// "XYZ", "ZYZ", … for messages and test names.
 constexpr const char* euler_sequence_name(EulerSequence sequence) noexcept {
-  switch (sequence) {
-    case EulerSequence::XYZ: return "XYZ";
-    case EulerSequence::XZY: return "XZY";
-    case EulerSequence::YXZ: return "YXZ";
-    case EulerSequence::YZX: return "YZX";
-    case EulerSequence::ZXY: return "ZXY";
-    case EulerSequence::ZYX: return "ZYX";
-    case EulerSequence::XYX: return "XYX";
-    case EulerSequence::XZX: return "XZX";
-    case EulerSequence::YXY: return "YXY";
-    case EulerSequence::YZY: return "YZY";
-    case EulerSequence::ZXZ: return "ZXZ";
-    case EulerSequence::ZYZ: return "ZYZ";
-  }
-  return "?";
+  constexpr const char* names[12] = {"XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX",
+                                     "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ"};
+  const auto k = static_cast<unsigned>(sequence);
+  return k < 12 ? names[k] : "?";
 }
 
 /// "intrinsic" or "extrinsic".
@@ -324,7 +313,8 @@ Quaternion<typename VectorDerived::Scalar> from_euler_angles(const Eigen::Matrix
 /// The angles (α, β, γ), in the user's order for the sequence and frame, such that
 /// from_euler_angles(sequence, frame, angles) is the rotation of q. Ranges: first and third
 /// in (−π, π]; middle in [−π/2, π/2] (Tait–Bryan) or [0, π] (proper Euler). At gimbal lock
-/// the third angle is 0 and the first carries the rotation about the locked axis.
+/// the middle angle is exactly the singular value, the third angle is 0 and the first carries
+/// the rotation about the locked axis; the triple reproduces q to a few ε there too.
 /// q need not be unit (the angles of q/|q|). NaN component: all-NaN. Zero or infinite q:
 /// meaningless (see checked_to_euler_angles).
 template <class A>
@@ -343,8 +333,7 @@ Vector3<typename A::Scalar> to_euler_angles(const QuaternionBase<A>& q) noexcept
 /// to_euler_angles, or std::nullopt when q is zero, has a non-finite component, or |q|²
 /// overflows or underflows (then the angles would be meaningless).
 template <class A>
-std::optional<Vector3<typename A::Scalar>> checked_to_euler_angles(const QuaternionBase<A>& q,
-                                                                   EulerSequence sequence,
+std::optional<Vector3<typename A::Scalar>> checked_to_euler_angles(const QuaternionBase<A>& q, EulerSequence sequence,
                                                                    EulerFrame frame) noexcept {
   if (!detail::has_invertible_norm(q)) return std::nullopt;
   return to_euler_angles(q, sequence, frame);

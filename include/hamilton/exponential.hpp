@@ -170,7 +170,7 @@ Quaternion<typename A::Scalar> pow(const QuaternionBase<A>& q, const typename A:
 /// the quaternion-loop step q_{k+1} = q_k ⊗ from_rotation_vector(ω dt) (lecture 2.7.5).
 /// Through detail::half_angle_terms: for θ below 0.2 rad (double; 0.5 float, 0.09 long double)
 /// both terms are a polynomial in θ², exact to the last bit, no sqrt or trig, and the Jacobian
-/// at φ = 0 is the exact ½[0; I]. Unit to within an ulp or two for every θ.
+/// at φ = 0 is the exact ½[0; I]. Unit to within 2ε for every θ (tests/test_exponential.cpp).
 /// The sign is exp's: w = cos(θ/2) ≥ 0 for θ ≤ π (the range to_rotation_vector returns), w < 0
 /// for π < θ < 3π (still the same rotation; canonicalise if needed). Not wrapped, so the map is
 /// smooth for every φ.
@@ -194,7 +194,7 @@ Quaternion<typename VectorDerived::Scalar> from_rotation_vector(const Eigen::Mat
 ///   φ = (2/w) v⃗ · atan_ratio_series(|v|²/w²)
 /// (the sign of w does the canonicalisation): exact at the identity, relative accuracy of a
 /// few ε down to θ = 0, finite derivatives there (∂φ/∂v⃗ = 2I at the identity). At exactly
-/// θ = π (w = 0) the axis sign is the one v⃗ has; within ±0 of π both signs are correct.
+/// θ = π (w = ±0) the axis sign is the one v⃗ has (π n̂ and −π n̂ are the same rotation).
 /// Non-unit q: the angle and axis are scale-invariant, so the result is the rotation vector of
 /// q/|q| (no normalisation needed). Bad input: zero q gives all-NaN; NaN anywhere gives
 /// all-NaN; an infinite component of v⃗ gives NaN in that component (0 in the finite ones);

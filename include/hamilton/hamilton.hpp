@@ -7,6 +7,7 @@
 #include "hamilton/rotation.hpp"
 #include "hamilton/exponential.hpp"
 #include "hamilton/interpolation.hpp"
+#include "hamilton/euler_angles.hpp"
 #include "hamilton/kinematics.hpp"
 #include "hamilton/coning.hpp"
 #include "hamilton/quaternion_loop.hpp"

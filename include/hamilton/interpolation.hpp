@@ -33,8 +33,9 @@ namespace hamilton {
 /// Exact values: slerp(a, b, 0) = a bit for bit; slerp(a, b, 1) = b, or −b when a·b < 0,
 /// within a few ε; slerp(a, a, t) = slerp(a, −a, t) = a up to |t|·(|1 − |a|²| + 2ε)
 /// (u is then a's own norm error), bit-exact for exactly unit a such as the identity.
-/// For unit a, b and t ∈ [0, 1] the output is unit within a few ε (measured max 2ε for
-/// double, see tests/test_interpolation.cpp), beyond the inputs' own norm error.
+/// For unit a, b and t ∈ [0, 1] the output is unit within a few ε beyond the inputs' own norm
+/// error: measured ≤ 1.5ε over 1e5 random pairs (float, double, long double), ≤ 3ε for
+/// t ∈ [−1, 2] (tests/test_interpolation.cpp).
 /// t outside [0, 1] extrapolates along the same great circle at the same speed (t = 2 rotates
 /// as far again past b); the output stays unit.
 /// Bad input: exact only for unit a and b (the formula projects c on a assuming |a| = 1):

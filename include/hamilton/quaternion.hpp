@@ -38,6 +38,65 @@ class Quaternion;
 template <class T>
 class QuaternionMap;
 
+// Run-time fast paths for float (GCC/Clang vector extensions: SSE on x86, NEON on ARM).
+// Neither compiler vectorises the scalar product formula well for float (x86-64 -O3: GCC 12
+// emits 48 instructions, Clang 14 39; this form 25-26, Eigen's SSE product 19-23), and the
+// product is the inner operation of every attitude update. It is the column form of the same
+// formula, summed left to right,
+//   p q = p₀ (q₀, q₁, q₂, q₃) + p₁ (−q₁, q₀, −q₃, q₂) + p₂ (−q₂, q₃, q₀, −q₁) + p₃ (−q₃, −q₂, q₁, q₀),
+// and a − b·c is a + b·(−c) exactly in IEEE arithmetic, so every lane rounds exactly as the
+// scalar formula does: the results are bit for bit the same. The conjugate flips three sign
+// bits with one xor (3 instructions instead of 13). Constant evaluation and every other scalar
+// type take the scalar formulas. For double the compilers' scalar product is already within
+// ~15% of Eigen's SSE2 one and a two-lane version gained nothing. HAMILTON_NO_SIMD disables this.
+#if !defined(HAMILTON_NO_SIMD) && (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin) && \
+    (defined(__SSE2__) || defined(__ARM_NEON))
+#if __has_builtin(__builtin_is_constant_evaluated) && __has_builtin(__builtin_shufflevector)
+#define HAMILTON_SIMD_FLOAT 1
+#endif
+#endif
+
+#if defined(HAMILTON_SIMD_FLOAT)
+namespace detail {
+typedef float Float4 __attribute__((vector_size(16)));
+typedef std::uint32_t Uint4 __attribute__((vector_size(16)));
+
+/// v with the sign bits in `mask` flipped: exact negation of the selected lanes.
+inline Float4 flip_signs(Float4 v, Uint4 mask) noexcept {
+  Uint4 bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  bits ^= mask;
+  std::memcpy(&v, &bits, sizeof v);
+  return v;
+}
+
+/// out = p q for four floats at p, q and out (w x y z, any alignment; out may alias p or q).
+inline void product_float4(const float* p, const float* q, float* out) noexcept {
+  constexpr std::uint32_t s = 0x80000000u;  // the sign bit
+  Float4 a, pv;
+  std::memcpy(&a, q, sizeof a);
+  std::memcpy(&pv, p, sizeof pv);
+  const Float4 b = flip_signs(__builtin_shufflevector(a, a, 1, 0, 3, 2), Uint4{s, 0, s, 0});  // (−q₁, q₀, −q₃, q₂)
+  const Float4 c = flip_signs(__builtin_shufflevector(a, a, 2, 3, 0, 1), Uint4{s, 0, 0, s});  // (−q₂, q₃, q₀, −q₁)
+  const Float4 d = flip_signs(__builtin_shufflevector(a, a, 3, 2, 1, 0), Uint4{s, s, 0, 0});  // (−q₃, −q₂, q₁, q₀)
+  // The broadcasts of p₀..p₃ come from one vector load (fewer instructions than four scalar loads).
+  const Float4 p0 = __builtin_shufflevector(pv, pv, 0, 0, 0, 0), p1 = __builtin_shufflevector(pv, pv, 1, 1, 1, 1);
+  const Float4 p2 = __builtin_shufflevector(pv, pv, 2, 2, 2, 2), p3 = __builtin_shufflevector(pv, pv, 3, 3, 3, 3);
+  const Float4 r = ((p0 * a + p1 * b) + p2 * c) + p3 * d;
+  std::memcpy(out, &r, sizeof r);
+}
+
+/// out = q* (sign bits of x, y, z flipped) for four floats at q and out.
+inline void conjugate_float4(const float* q, float* out) noexcept {
+  constexpr std::uint32_t s = 0x80000000u;
+  Float4 a;
+  std::memcpy(&a, q, sizeof a);
+  a = flip_signs(a, Uint4{0, s, s, s});
+  std::memcpy(out, &a, sizeof a);
+}
+}  // namespace detail
+#endif
+
 namespace detail {
 template <class Derived>
 struct QuaternionTraits;
@@ -105,7 +164,18 @@ class QuaternionBase {
   }
 
   /// q* = q₀ − q⃗.
-  constexpr PlainObject conjugate() const noexcept { return PlainObject(w(), -x(), -y(), -z()); }
+  constexpr PlainObject conjugate() const noexcept {
+#if defined(HAMILTON_SIMD_FLOAT)
+    if constexpr (std::is_same_v<Scalar, float>) {
+      if (!__builtin_is_constant_evaluated()) {
+        PlainObject r;
+        detail::conjugate_float4(&w(), r.data());
+        return r;
+      }
+    }
+#endif
+    return PlainObject(w(), -x(), -y(), -z());
+  }
 
   /// q⁻¹ = q* / |q|², so that q q⁻¹ = q⁻¹ q = 1. For a unit quaternion prefer conjugate().
   /// Zero or NaN q: all-NaN; ±Inf component: NaN there, ±0 elsewhere; |q|² overflowing: ±0
@@ -232,52 +302,6 @@ Quaternion(T, T, T, T) -> Quaternion<T>;
 
 // --- 2.7.2 Quaternion multiplication -----------------------------------------------------
 
-// The float product, four lanes at a time, with GCC/Clang vector extensions (SSE on x86,
-// NEON on ARM). Neither compiler vectorises the scalar formula well for float (x86-64 -O3:
-// GCC 12 48 instructions, Clang 14 39; this form 25-26, Eigen's SSE product 19-23; ≈1.7x the
-// throughput), and the product is the inner operation of every attitude update. For double the
-// compilers' scalar code is already within 20% of Eigen's SSE2 product, and a two-lane version
-// gained nothing measurable. Written as the column form of the same formula,
-//   p q = p₀ (q₀, q₁, q₂, q₃) + p₁ (−q₁, q₀, −q₃, q₂) + p₂ (−q₂, q₃, q₀, −q₁) + p₃ (−q₃, −q₂, q₁, q₀),
-// summed left to right: a − b·c is a + b·(−c) exactly in IEEE arithmetic, so every lane rounds
-// exactly as the scalar formula does. Run time only (constant evaluation and every other scalar
-// take the formula). Define HAMILTON_NO_SIMD to disable.
-#if !defined(HAMILTON_NO_SIMD) && (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin) && \
-    (defined(__SSE2__) || defined(__ARM_NEON))
-#if __has_builtin(__builtin_is_constant_evaluated) && __has_builtin(__builtin_shufflevector)
-#define HAMILTON_SIMD_FLOAT_PRODUCT 1
-#endif
-#endif
-
-#if defined(HAMILTON_SIMD_FLOAT_PRODUCT)
-namespace detail {
-typedef float Float4 __attribute__((vector_size(16)));
-typedef std::uint32_t Uint4 __attribute__((vector_size(16)));
-
-/// v with the sign bits in `mask` flipped: exact negation of the selected lanes.
-inline Float4 flip_signs(Float4 v, Uint4 mask) noexcept {
-  Uint4 bits;
-  std::memcpy(&bits, &v, sizeof bits);
-  bits ^= mask;
-  std::memcpy(&v, &bits, sizeof v);
-  return v;
-}
-
-/// p q for four floats at p and four at q (w x y z, any alignment).
-inline Quaternion<float> product_float4(const float* p, const float* q) noexcept {
-  constexpr std::uint32_t s = 0x80000000u;  // the sign bit
-  Float4 a;
-  std::memcpy(&a, q, sizeof a);
-  const Float4 b = flip_signs(__builtin_shufflevector(a, a, 1, 0, 3, 2), Uint4{s, 0, s, 0});  // (−q₁, q₀, −q₃, q₂)
-  const Float4 c = flip_signs(__builtin_shufflevector(a, a, 2, 3, 0, 1), Uint4{s, 0, 0, s});  // (−q₂, q₃, q₀, −q₁)
-  const Float4 d = flip_signs(__builtin_shufflevector(a, a, 3, 2, 1, 0), Uint4{s, s, 0, 0});  // (−q₃, −q₂, q₁, q₀)
-  const Float4 r = ((p[0] * a + p[1] * b) + p[2] * c) + p[3] * d;
-  Quaternion<float> out;
-  std::memcpy(out.data(), &r, sizeof r);
-  return out;
-}
-}  // namespace detail
-#endif
 
 /// The Hamilton product. In the lecture's vector form, for p = p + p⃗ and q = q + q⃗,
 ///   p q = p q − p⃗ · q⃗ + p q⃗ + q p⃗ + p⃗ × q⃗,
@@ -288,14 +312,18 @@ inline Quaternion<float> product_float4(const float* p, const float* q) noexcept
 ///   z = p₀q₃ + p₁q₂ − p₂q₁ + p₃q₀.
 /// Associative, distributive, not commutative (p⃗ × q⃗ changes sign).
 /// Each component is summed left to right as written; for float, at run time, the four
-/// components are computed as four-lane vectors (detail::product_float4), with the same
+/// components are computed as four-lane vectors (detail::product_float4) with the same
 /// operations in the same order, so the result is bit for bit the one of the formula.
 template <class A, class B>
 constexpr typename A::PlainObject operator*(const QuaternionBase<A>& p, const QuaternionBase<B>& q) noexcept {
   static_assert(std::is_same_v<typename A::Scalar, typename B::Scalar>, "hamilton: mixed scalar types; use cast<T>()");
-#if defined(HAMILTON_SIMD_FLOAT_PRODUCT)
+#if defined(HAMILTON_SIMD_FLOAT)
   if constexpr (std::is_same_v<typename A::Scalar, float>) {
-    if (!__builtin_is_constant_evaluated()) return detail::product_float4(&p.w(), &q.w());
+    if (!__builtin_is_constant_evaluated()) {
+      typename A::PlainObject r;
+      detail::product_float4(&p.w(), &q.w(), r.data());
+      return r;
+    }
   }
 #endif
   return typename A::PlainObject(p.w() * q.w() - p.x() * q.x() - p.y() * q.y() - p.z() * q.z(),

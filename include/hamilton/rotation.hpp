@@ -17,16 +17,17 @@
 // cost a sqrt and a division on every call): rotate, rotate_inverse, rotate_points and
 // to_rotation_matrix all evaluate the same matrix I + 2w[r]× + 2[r]×² (q = (w, r⃗)), which is
 // the rotation only when |q| = 1. For q = s·u with u a unit quaternion it is I + s²(R(u) − I):
-// not orthogonal, an error of 2|s² − 1| in every rotated vector's length. checked_rotate
-// tells whether q is unit; rotate_sandwich gives the literal q v q* (= |q|² R(u) v) for any q.
+// not orthogonal, an error of up to 2|s² − 1| |v| in a rotated vector. checked_rotate tells
+// whether q is unit; rotate_sandwich gives the literal q v q* (= |q|² R(u) v) for any q.
 // Functions that read a rotation *out of* a quaternion (to_axis_angle, angular_distance,
 // same_rotation) use only ratios of its components and are exact for any non-zero scale.
 //
-// Bad input: no function here throws or allocates (rotate_points returns a matrix and so
-// allocates when the number of points is dynamic; rotate_points_into writes into caller
-// memory). NaN and Inf propagate to the output; zero vectors and zero quaternions give NaN
-// where the result would be meaningless (see each function and README "Bad input").
-// checked_ variants return std::optional or a status for callers that must know.
+// Bad input: no function here throws, and none allocates except rotate_points with a dynamic
+// number of points (it returns a new matrix; rotate_points_into writes into caller memory).
+// NaN propagates to the output; a zero axis or vector gives NaN where the result would be
+// meaningless; what a zero quaternion, a non-unit one and Inf give is stated at each function
+// and collected in README "Bad input". The checked_ variants return std::optional or a status
+// for callers that must know.
 
 #include <cmath>
 #include <limits>
@@ -53,6 +54,13 @@ inline T quiet_nan() noexcept {
 template <class T>
 inline Quaternion<T> nan_quaternion() noexcept {
   return Quaternion<T>(quiet_nan<T>(), quiet_nan<T>(), quiet_nan<T>(), quiet_nan<T>());
+}
+
+/// x² + y² + z² on scalars (not through vec(): reading a just-computed temporary back as an
+/// Eigen vector makes the compiler store and reload it, a store-forwarding stall).
+template <class A>
+constexpr typename A::Scalar vec_squared_norm(const QuaternionBase<A>& q) noexcept {
+  return q.x() * q.x() + q.y() * q.y() + q.z() * q.z();
 }
 
 template <class Derived>
@@ -91,16 +99,18 @@ template <class A, class B>
 inline typename A::Scalar angular_distance(const QuaternionBase<A>& p, const QuaternionBase<B>& q) noexcept {
   using std::abs;
   using std::atan2;
+  using std::sqrt;
   using T = typename A::Scalar;
   const Quaternion<T> d = p.conjugate() * q;
-  return T(2) * atan2(d.vec().norm(), abs(d.w()));
+  return T(2) * atan2(sqrt(detail::vec_squared_norm(d)), abs(d.w()));
 }
 
 /// True when p and q are the same rotation up to tol radians of angular_distance; q and −q
 /// are the same rotation. False for a zero (or underflowing) quaternion and for NaN/Inf.
 template <class A, class B>
-inline bool same_rotation(const QuaternionBase<A>& p, const QuaternionBase<B>& q,
-                   const typename A::Scalar& tol = Eigen::NumTraits<typename A::Scalar>::dummy_precision()) noexcept {
+inline bool same_rotation(
+    const QuaternionBase<A>& p, const QuaternionBase<B>& q,
+    const typename A::Scalar& tol = Eigen::NumTraits<typename A::Scalar>::dummy_precision()) noexcept {
   if (!detail::has_invertible_norm(p) || !detail::has_invertible_norm(q)) return false;
   return angular_distance(p, q) <= tol;
 }
@@ -124,8 +134,8 @@ struct AxisAngle {
 /// Zero axis: the vector part is NaN (0/0). NaN/Inf axis or angle: NaN components.
 /// checked_from_axis_angle reports both.
 template <class VectorDerived>
-inline Quaternion<typename VectorDerived::Scalar> from_axis_angle(const Eigen::MatrixBase<VectorDerived>& axis,
-                                                           const typename VectorDerived::Scalar& angle) noexcept {
+inline Quaternion<typename VectorDerived::Scalar> from_axis_angle(
+    const Eigen::MatrixBase<VectorDerived>& axis, const typename VectorDerived::Scalar& angle) noexcept {
   using std::cos;
   using std::sin;
   using std::sqrt;
@@ -181,10 +191,10 @@ inline AxisAngle<typename A::Scalar> to_axis_angle(const QuaternionBase<A>& q) n
   using std::sqrt;
   using T = typename A::Scalar;
   const Quaternion<T> c = canonical(q);
-  const T n2 = c.vec().squaredNorm();
+  const T n2 = detail::vec_squared_norm(c);
   if (!(n2 < std::numeric_limits<T>::min())) {  // the usual path; NaN and Inf go here too
     const T n = sqrt(n2);
-    return {c.vec() / n, T(2) * atan2(n, c.w())};
+    return {Vector3<T>(c.x() / n, c.y() / n, c.z() / n), T(2) * atan2(n, c.w())};
   }
   // |q⃗|² is subnormal or zero: rescale by the largest component so the norm does not underflow.
   T m = abs(c.x());
@@ -240,7 +250,8 @@ inline Vector3<T> fast_rotate(const T& w, const T& rx, const T& ry, const T& rz,
 /// for a non-unit q the result is (I + s²(R(u) − I)) v, not q v q*/|q|² (see the file
 /// comment; use checked_rotate, rotate_sandwich, or normalise first). NaN/Inf propagate.
 template <class A, class VectorDerived>
-inline Vector3<typename A::Scalar> rotate(const QuaternionBase<A>& q, const Eigen::MatrixBase<VectorDerived>& v) noexcept {
+inline Vector3<typename A::Scalar> rotate(const QuaternionBase<A>& q,
+                                          const Eigen::MatrixBase<VectorDerived>& v) noexcept {
   static_assert(VectorDerived::SizeAtCompileTime == 3, "hamilton: rotate takes a 3-vector");
   const auto& vv = v.eval();  // a reference for a plain vector, one evaluation for an expression
   return detail::fast_rotate(q.w(), q.x(), q.y(), q.z(), vv.coeff(0), vv.coeff(1), vv.coeff(2));
@@ -250,7 +261,7 @@ inline Vector3<typename A::Scalar> rotate(const QuaternionBase<A>& q, const Eige
 /// verification and teaching. For a non-unit q this is |q|² times the rotation.
 template <class A, class VectorDerived>
 inline Vector3<typename A::Scalar> rotate_sandwich(const QuaternionBase<A>& q,
-                                            const Eigen::MatrixBase<VectorDerived>& v) noexcept {
+                                                   const Eigen::MatrixBase<VectorDerived>& v) noexcept {
   using T = typename A::Scalar;
   return (q * Quaternion<T>::pure(v) * q.conjugate()).vec();
 }
@@ -326,7 +337,8 @@ inline Matrix3<typename A::Scalar> to_rotation_matrix(const QuaternionBase<A>& q
 /// meaningless quaternion; NaN/Inf entries give non-finite components (not necessarily all).
 /// checked_from_rotation_matrix reports all three.
 template <class MatrixDerived>
-inline Quaternion<typename MatrixDerived::Scalar> from_rotation_matrix(const Eigen::MatrixBase<MatrixDerived>& R) noexcept {
+inline Quaternion<typename MatrixDerived::Scalar> from_rotation_matrix(
+    const Eigen::MatrixBase<MatrixDerived>& R) noexcept {
   using std::sqrt;
   using T = typename MatrixDerived::Scalar;
   static_assert(MatrixDerived::RowsAtCompileTime == 3 && MatrixDerived::ColsAtCompileTime == 3,
@@ -400,8 +412,8 @@ inline Quaternion<typename MatrixDerived::Scalar> nearest_rotation_quaternion(
   const T c = sqrt(m.squaredNorm() / T(3));
   Eigen::Matrix<T, 4, 4> k;
   k << r11 + r22 + r33, r32 - r23, r13 - r31, r21 - r12,  //
-      r32 - r23, r11 - r22 - r33, r12 + r21, r13 + r31,    //
-      r13 - r31, r12 + r21, -r11 + r22 - r33, r23 + r32,   //
+      r32 - r23, r11 - r22 - r33, r12 + r21, r13 + r31,   //
+      r13 - r31, r12 + r21, -r11 + r22 - r33, r23 + r32,  //
       r21 - r12, r13 + r31, r23 + r32, -r11 - r22 + r33;
   k.diagonal().array() += c;
   Eigen::Index start = 0;
@@ -431,10 +443,10 @@ enum class RotationMatrixStatus {
 /// The result of checked_from_rotation_matrix.
 template <class T>
 struct RotationMatrixCheck {
-  Quaternion<T> quaternion;    ///< see status
+  Quaternion<T> quaternion;  ///< see status
   RotationMatrixStatus status;
-  T orthonormality_error;      ///< max |RᵀR − I| (NaN for non-finite input)
-  T determinant;               ///< det R (NaN for non-finite input)
+  T orthonormality_error;  ///< max |RᵀR − I| (NaN for non-finite input)
+  T determinant;           ///< det R (NaN for non-finite input)
   bool ok() const noexcept { return status == RotationMatrixStatus::ok; }
 };
 
@@ -447,7 +459,8 @@ struct RotationMatrixCheck {
 template <class MatrixDerived>
 inline RotationMatrixCheck<typename MatrixDerived::Scalar> checked_from_rotation_matrix(
     const Eigen::MatrixBase<MatrixDerived>& R,
-    const typename MatrixDerived::Scalar& tol = Eigen::NumTraits<typename MatrixDerived::Scalar>::dummy_precision()) noexcept {
+    const typename MatrixDerived::Scalar& tol =
+        Eigen::NumTraits<typename MatrixDerived::Scalar>::dummy_precision()) noexcept {
   using T = typename MatrixDerived::Scalar;
   static_assert(MatrixDerived::RowsAtCompileTime == 3 && MatrixDerived::ColsAtCompileTime == 3,
                 "hamilton: checked_from_rotation_matrix takes a 3x3 matrix");
@@ -520,7 +533,8 @@ inline Eigen::Matrix<typename A::Scalar, 3, PointsDerived::ColsAtCompileTime> ro
 /// conjugate is not the inverse and the result is |q_na|² q_na⁻¹ q_nb (use left_divide for the
 /// exact q_na⁻¹ q_nb). angular_distance(q_na, q_nb) is the angle of this rotation.
 template <class A, class B>
-inline typename A::PlainObject relative_rotation(const QuaternionBase<A>& q_na, const QuaternionBase<B>& q_nb) noexcept {
+inline typename A::PlainObject relative_rotation(const QuaternionBase<A>& q_na,
+                                                 const QuaternionBase<B>& q_nb) noexcept {
   return q_na.conjugate() * q_nb;
 }
 
@@ -533,12 +547,13 @@ inline typename A::PlainObject relative_rotation(const QuaternionBase<A>& q_na, 
 ///
 /// Method: with â, b̂ the unit vectors, h = â + b̂, d = â − b̂ and c = â × h (= â × b̂, |c| = sin φ),
 ///   q ∝ (1 + cos φ, c) = 2 cos(φ/2) (cos(φ/2), n̂ sin(φ/2)),   then normalised,
-/// where 1 + cos φ = h·h/2 for φ ≤ π/2 and = 2|c|²/(d·d) (= sin²φ/(1 − cos φ)) beyond.
-/// The obtuse form matters near antiparallel: â and b̂ carry rounding of their lengths, which
-/// puts an error of a few ε along â into h; h·h sees it (1 + â·b̂ or h·h/2 would lose all
-/// accuracy in w, up to returning the identity for antiparallel input), c = â × h does not, and
-/// d·d ≈ 4 is accurate. Both forms scale like c with |â|, |b̂| (≠ 1 by rounding), so the ratio
-/// w/|q⃗| that fixes the angle does not see those lengths.
+/// where 1 + cos φ = h·h/2, except near antiparallel (h·h < 1/4, φ > 151°) where it is taken as
+/// 2|c|²/(d·d) (= sin²φ/(1 − cos φ)).
+/// The second form matters near antiparallel: â and b̂ carry rounding of their lengths, which
+/// puts an error of a few ε along â into h; h·h sees it (1 + â·b̂ or h·h/2 lose all accuracy
+/// in w there, up to returning the identity for antiparallel input), c = â × h does not, and
+/// d·d ≈ 4 is accurate. Both forms scale like c with |â| and |b̂| (≠ 1 by rounding), so the
+/// ratio w/|q⃗| that fixes the angle does not see those lengths.
 /// So R(q)â = b̂ and the angle are within a few ε for every pair of directions: near parallel,
 /// near antiparallel, and exactly antiparallel, where c is rounding noise ⟂ â and q a half turn
 /// about it. Only when c vanishes or underflows (antiparallel to the last bit) is the axis
@@ -561,14 +576,14 @@ inline Quaternion<typename DerivedA::Scalar> from_two_vectors(const Eigen::Matri
   const Vector3<T> c = ua.cross(h);
   const T hh = h.squaredNorm();
   const T cc = c.squaredNorm();
-  const bool acute = hh >= T(2);  // cos φ ≥ 0
-  if (acute) return Quaternion<T>(hh / T(2), c).normalized();
+  if (hh >= T(1) / T(4)) return Quaternion<T>(hh / T(2), c).normalized();
   if (cc >= std::numeric_limits<T>::min()) return Quaternion<T>(T(2) * cc / (ua - ub).squaredNorm(), c).normalized();
   if (isnan(hh)) return detail::nan_quaternion<T>();
   // Antiparallel to the last bit: half turn about an axis ⟂ â, from the coordinate axis least
   // aligned with â.
   const T ax = abs(ua.x()), ay = abs(ua.y()), az = abs(ua.z());
-  const Vector3<T> e = (ax <= ay && ax <= az) ? Vector3<T>::UnitX() : (ay <= az ? Vector3<T>::UnitY() : Vector3<T>::UnitZ());
+  const Vector3<T> e =
+      (ax <= ay && ax <= az) ? Vector3<T>::UnitX() : (ay <= az ? Vector3<T>::UnitY() : Vector3<T>::UnitZ());
   const Vector3<T> n = ua.cross(e);
   return canonical(Quaternion<T>(T(0), n / n.norm()));
 }
@@ -576,8 +591,8 @@ inline Quaternion<typename DerivedA::Scalar> from_two_vectors(const Eigen::Matri
 /// from_two_vectors(a, b), or std::nullopt when a or b is zero, non-finite, or its squared
 /// norm over/underflows.
 template <class DerivedA, class DerivedB>
-inline std::optional<Quaternion<typename DerivedA::Scalar>> checked_from_two_vectors(const Eigen::MatrixBase<DerivedA>& a,
-                                                                              const Eigen::MatrixBase<DerivedB>& b) noexcept {
+inline std::optional<Quaternion<typename DerivedA::Scalar>> checked_from_two_vectors(
+    const Eigen::MatrixBase<DerivedA>& a, const Eigen::MatrixBase<DerivedB>& b) noexcept {
   using std::isfinite;
   using T = typename DerivedA::Scalar;
   const T na = a.squaredNorm(), nb = b.squaredNorm();
