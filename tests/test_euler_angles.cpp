@@ -33,6 +33,7 @@ using test::eps;
 using test::make_rng;
 using test::random_unit_quaternion;
 using test::seed_trace;
+using test::scalar_name;
 using test::tol;
 
 using LD = long double;
@@ -149,12 +150,6 @@ std::string describe(const Quaternion<T>& q, const Vector3<T>& a) {
   return buf;
 }
 
-template <class T>
-const char* scalar_name() {
-  if (std::is_same_v<T, float>) return "float";
-  if (std::is_same_v<T, double>) return "double";
-  return "long double";
-}
 
 template <class T>
 void report(const char* what, LD worst) {
@@ -163,15 +158,7 @@ void report(const char* what, LD worst) {
 
 template <class T>
 class EulerAngles : public ::testing::Test {};
-/// Test names say the scalar ("EulerAngles/double.…"); also gives TYPED_TEST_SUITE its third
-/// argument, which clang -Wpedantic in C++17 otherwise warns about.
-struct ScalarNames {
-  template <class T>
-  static std::string GetName(int) {
-    return std::is_same_v<T, float> ? "float" : std::is_same_v<T, double> ? "double" : "long_double";
-  }
-};
-TYPED_TEST_SUITE(EulerAngles, test::ScalarTypes, ScalarNames);
+TYPED_TEST_SUITE(EulerAngles, test::ScalarTypes, test::ScalarNames);
 
 // --- The sequence table --------------------------------------------------------------------
 

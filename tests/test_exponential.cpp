@@ -34,6 +34,7 @@ using test::kRandomCases;
 using test::make_rng;
 using test::max_abs_diff;
 using test::seed_trace;
+using test::scalar_name;
 using test::tol;
 using LD = long double;
 template <class T>
@@ -51,20 +52,7 @@ constexpr LD eps() {
   return static_cast<LD>(std::numeric_limits<T>::epsilon());
 }
 
-template <class T>
-const char* scalar_name() {
-  if (std::is_same_v<T, float>) return "float";
-  if (std::is_same_v<T, double>) return "double";
-  return "long double";
-}
 
-/// Readable names for the typed suites (…/float, …/double, …/long_double instead of /0 /1 /2).
-struct ScalarNames {
-  template <class T>
-  static std::string GetName(int) {
-    return std::is_same_v<T, long double> ? "long_double" : scalar_name<T>();
-  }
-};
 
 /// Running maximum of an error in units of ε, printed at the end of the test.
 struct MaxError {
@@ -151,13 +139,13 @@ bool all_nan(const Quaternion<T>& q) {
 
 template <class T>
 class ExponentialTest : public ::testing::Test {};
-TYPED_TEST_SUITE(ExponentialTest, test::ScalarTypes, ScalarNames);
+TYPED_TEST_SUITE(ExponentialTest, test::ScalarTypes, test::ScalarNames);
 
 // Float and double, which have a wider reference type.
 template <class T>
 class ExponentialAccuracyTest : public ::testing::Test {};
 using ReferencedTypes = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(ExponentialAccuracyTest, ReferencedTypes, ScalarNames);
+TYPED_TEST_SUITE(ExponentialAccuracyTest, ReferencedTypes, test::ScalarNames);
 
 // --- exp and log of general quaternions ----------------------------------------------------
 

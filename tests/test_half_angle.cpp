@@ -35,6 +35,7 @@ using detail::half_angle_series;
 using detail::half_angle_terms;
 using detail::half_angle_trig;
 using LD = long double;
+using test::scalar_name;
 
 #if defined(__SIZEOF_FLOAT128__) && !defined(__clang_analyzer__)
 __extension__ typedef __float128 Wide;  // arithmetic only: no libquadmath function is called
@@ -48,13 +49,6 @@ constexpr const char* kWideName = "long double";
 template <class T>
 constexpr LD eps_ld() {
   return static_cast<LD>(test::eps<T>());
-}
-
-template <class T>
-const char* scalar_name() {
-  if (std::is_same_v<T, float>) return "float";
-  if (std::is_same_v<T, double>) return "double";
-  return "long double";
 }
 
 /// The reference's precision: long double for float and double (11 and 40 bits to spare), Wide
@@ -150,7 +144,7 @@ std::vector<T> series_range_grid(int linear, int logs) {
 
 template <class T>
 class HalfAngleTest : public ::testing::Test {};
-TYPED_TEST_SUITE(HalfAngleTest, test::ScalarTypes);
+TYPED_TEST_SUITE(HalfAngleTest, test::ScalarTypes, test::ScalarNames);
 
 // The polynomial equals the trigonometric path to ≤ 1 ulp on its whole range, and both are within
 // 1 ulp of the reference (the requirement, and what "exact to the last bit" can mean for

@@ -33,6 +33,7 @@ using test::kRandomCases;
 using test::make_rng;
 using test::max_abs_diff;
 using test::seed_trace;
+using test::scalar_name;
 using test::tol;
 using LD = long double;
 template <class T>
@@ -50,20 +51,7 @@ constexpr LD eps() {
   return static_cast<LD>(std::numeric_limits<T>::epsilon());
 }
 
-template <class T>
-const char* scalar_name() {
-  if (std::is_same_v<T, float>) return "float";
-  if (std::is_same_v<T, double>) return "double";
-  return "long double";
-}
 
-/// Readable names for the typed suites (…/float, …/double, …/long_double instead of /0 /1 /2).
-struct ScalarNames {
-  template <class T>
-  static std::string GetName(int) {
-    return std::is_same_v<T, long double> ? "long_double" : scalar_name<T>();
-  }
-};
 
 struct MaxError {
   std::string what;
@@ -118,12 +106,12 @@ bool all_nan(const Quaternion<T>& q) {
 
 template <class T>
 class InterpolationTest : public ::testing::Test {};
-TYPED_TEST_SUITE(InterpolationTest, test::ScalarTypes, ScalarNames);
+TYPED_TEST_SUITE(InterpolationTest, test::ScalarTypes, test::ScalarNames);
 
 template <class T>
 class InterpolationAccuracyTest : public ::testing::Test {};
 using ReferencedTypes = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(InterpolationAccuracyTest, ReferencedTypes, ScalarNames);
+TYPED_TEST_SUITE(InterpolationAccuracyTest, ReferencedTypes, test::ScalarNames);
 
 // --- slerp ---------------------------------------------------------------------------------------
 

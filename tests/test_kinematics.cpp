@@ -58,7 +58,7 @@ constexpr LD reference_error(LD k) {
 
 template <class T>
 class KinematicsTest : public ::testing::Test {};
-TYPED_TEST_SUITE(KinematicsTest, test::ScalarTypes);
+TYPED_TEST_SUITE(KinematicsTest, test::ScalarTypes, test::ScalarNames);
 
 // q̇ = ½ q ω_b and q̇ = ½ ω_n q with ω_n = q ω_b q* are the same derivative.
 TYPED_TEST(KinematicsTest, BodyAndNavigationRatesGiveTheSameDerivative) {

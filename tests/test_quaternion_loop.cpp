@@ -37,6 +37,7 @@ namespace hamilton {
 namespace {
 
 using LD = long double;
+using test::scalar_name;
 using test::eps;
 using test::kRandomCases;
 using test::tol;
@@ -58,13 +59,6 @@ constexpr double kLoopInterval = 1e-4;  // s, 10 kHz
 template <class T>
 constexpr LD eps_ld() {
   return static_cast<LD>(test::eps<T>());
-}
-
-template <class T>
-const char* scalar_name() {
-  if (std::is_same_v<T, float>) return "float";
-  if (std::is_same_v<T, double>) return "double";
-  return "long double";
 }
 
 /// exp(½ φ) = [cos(θ/2), sin(θ/2) φ/θ] in long double (θ > 0).
@@ -100,7 +94,7 @@ LD norm_error(const Quaternion<T>& q) {
 
 template <class T>
 class LoopStepTest : public ::testing::Test {};
-TYPED_TEST_SUITE(LoopStepTest, test::ScalarTypes);
+TYPED_TEST_SUITE(LoopStepTest, test::ScalarTypes, test::ScalarNames);
 
 // θ = 0: every step is exactly the identity (the polynomial gives [1, 0] exactly, and the products
 // by 1 and 0 are exact), for any q, unit or not.
@@ -569,7 +563,7 @@ TEST(AttitudeLoop, PolicyIsAppliedEveryNthUpdate) {
 template <class T>
 class LoopBadInputTest : public ::testing::Test {};
 using FloatDouble = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(LoopBadInputTest, FloatDouble);
+TYPED_TEST_SUITE(LoopBadInputTest, FloatDouble, test::ScalarNames);
 
 TYPED_TEST(LoopBadInputTest, NonFiniteInputMakesItUnhealthyAndResetRecovers) {
   using T = TypeParam;

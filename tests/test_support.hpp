@@ -10,6 +10,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -19,6 +20,23 @@
 namespace hamilton::test {
 
 using ScalarTypes = ::testing::Types<float, double, long double>;
+
+/// Names for typed suites (Suite/float, Suite/double, Suite/long_double rather than /0 /1 /2):
+/// TYPED_TEST_SUITE(Suite, test::ScalarTypes, test::ScalarNames). The third argument also keeps
+/// clang's -Wpedantic quiet in C++17 (-Wgnu-zero-variadic-macro-arguments).
+template <class T>
+const char* scalar_name() {
+  if (std::is_same_v<T, float>) return "float";
+  if (std::is_same_v<T, double>) return "double";
+  return "long double";
+}
+
+struct ScalarNames {
+  template <class T>
+  static std::string GetName(int) {
+    return std::is_same_v<T, long double> ? "long_double" : scalar_name<T>();
+  }
+};
 
 /// Number of random cases in a property test (the issues ask for ≥ 1e5).
 inline constexpr int kRandomCases = 100000;

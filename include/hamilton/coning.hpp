@@ -12,7 +12,10 @@
 //   one plus previous, φ_k = Δθ_k + (1/12) Δθ_{k−1} × Δθ_k      ε = β² Ω (Ωh)⁴/60
 //   two-sample,   φ = Δθ₁ + Δθ₂ + (2/3) Δθ₁ × Δθ₂               ε = β² Ω (ΩT)⁴/960
 //   three-sample, φ = ΣΔθ + (9/20 Δθ₁ + 27/20 Δθ₂) × Δθ₃         ε = β² Ω (ΩT)⁶/204120
-// (small-angle forms: β² stands for sin²β-order terms of the exact coning oracle.)
+// (small-angle forms: β² stands for sin²β-order terms of the exact coning oracle.) They hold to
+// ≤ 0.1 % at β = 1°, 10–100 Hz, 10 kHz (tests/test_coning.cpp), except the three-sample one, whose
+// drift also has a β⁴ (Ωh)⁴/160 term that its correction does not remove (h = T/3): 13.5 % of the
+// β² term at 1°, 100 Hz, and the larger one below ~37 Hz at 1°; it holds for β ≪ ΩT/3.
 // All are plain vector arithmetic; NaN and Inf propagate. The arguments are used in place, not
 // copied into local Vector3s: g++ 12 turns such a copy into a 16 + 8-byte stack store reloaded
 // at an 8-byte offset, a store-forwarding stall on every update (measured 2-3x slower loops).

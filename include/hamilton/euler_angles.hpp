@@ -83,6 +83,7 @@
 
 #include <Eigen/Core>
 
+#include "hamilton/detail/constants.hpp"
 #include "hamilton/quaternion.hpp"
 #include "hamilton/rotation.hpp"
 
@@ -161,34 +162,14 @@ constexpr EulerPlan euler_plan(EulerSequence sequence, EulerFrame frame) noexcep
   return EulerPlan{i, j, l, (j - i + 3) % 3 == 1, a[0] == a[2], reversed};
 }
 
-/// π rounded to T (long double gets its own digits; other scalars, Jets included, take double's).
-template <class T>
-struct EulerPi {
-  static T value() noexcept { return T(3.14159265358979323846264338327950288); }
-};
-template <>
-struct EulerPi<long double> {
-  static long double value() noexcept { return 3.14159265358979323846264338327950288L; }
-};
-
 /// x in [−2π, 2π] mapped to (−π, π]. Both corrections are exact (Sterbenz), so the result is
 /// strictly above −π and at most π.
 template <class T>
 T wrap_euler_angle(const T& x) noexcept {
-  const T pi = EulerPi<T>::value();
+  const T pi = detail::pi<T>();
   if (x > pi) return x - T(2) * pi;
   if (x <= -pi) return x + T(2) * pi;
   return x;
-}
-
-/// w ≥ 0, ties at w = 0 broken by the first non-zero of x, y, z (DESIGN.md "double cover").
-template <class T>
-Quaternion<T> euler_canonical_sign(const Quaternion<T>& q) noexcept {
-  const T zero(0);
-  const bool negate =
-      q.w() < zero ||
-      (q.w() == zero && (q.x() < zero || (q.x() == zero && (q.y() < zero || (q.y() == zero && q.z() < zero)))));
-  return negate ? Quaternion<T>(-q.w(), -q.x(), -q.y(), -q.z()) : q;
 }
 
 /// q = q_i(a1) q_j(a2) q_k(a3) in closed form (k = i for proper sequences), canonical sign.
@@ -215,7 +196,7 @@ Quaternion<T> euler_product(const T& a1, const T& a2, const T& a3, const EulerPl
     c[1 + p.j] = s2 * cc - e * (c2 * ss);
     c[1 + p.l] = c2 * cs + e * (s2 * sc);
   }
-  return euler_canonical_sign(Quaternion<T>(c[0], c[1], c[2], c[3]));
+  return canonical(Quaternion<T>(c[0], c[1], c[2], c[3]));
 }
 
 /// Angles of q for the plan, in the user's order (see the file comment for the derivation).
@@ -247,7 +228,7 @@ Vector3<T> euler_decompose(const T& w, const T (&v)[3], const EulerPlan& p) noex
   const T half_sum = atan2(b, a);      // θ₊
   const T half_diff = atan2(d, c);     // θ₋
   const T tau = T(Eigen::NumTraits<T>::epsilon());
-  const T pi = EulerPi<T>::value();
+  const T pi = detail::pi<T>();
   T first, middle, last;  // α, β and γ' of the proper form, in the intrinsic order
   if (n_cd <= tau * n_ab) {
     // β' ≈ 0: only α + γ' = 2θ₊ is determined. Setting β' = 0 and γ' (or α) = 0 changes the

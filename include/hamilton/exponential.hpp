@@ -37,6 +37,7 @@
 
 #include <Eigen/Core>
 
+#include "hamilton/detail/constants.hpp"
 #include "hamilton/detail/half_angle.hpp"
 #include "hamilton/quaternion.hpp"
 
@@ -70,13 +71,6 @@ constexpr T atan_ratio_series(const T& x_sq) noexcept {
   return T(1) + y * (T(-1) / T(3) + y * (T(1) / T(5) + y * (T(-1) / T(7) + y * (T(1) / T(9)))));
 }
 
-/// π in T, correctly rounded (atan(1) is; the factor 4 is exact). Through atan rather than a
-/// long double literal so that it converts to any scalar, Jets included, with zero derivative.
-template <class T>
-T pi() noexcept {
-  using std::atan;
-  return T(4) * atan(T(1));
-}
 
 /// a² + b² + c², the squared norm of a vector part (written out: no Eigen temporaries, and
 /// the same rounding for every storage).

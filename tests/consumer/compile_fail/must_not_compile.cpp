@@ -19,7 +19,7 @@ int main() {
   const hamilton::Quaternion<float> qf(0.5F, 0.5F, 0.5F, 0.5F);
   hamilton::QuaternionMap<const double> read_only(buffer);
   hamilton::QuaternionMap<double> writable(buffer);
-  double sink = read_only.w();
+  double sink = read_only.w() + takes_quaternion(qd);  // every case uses every name: no unused-* warning
 
 #if HAMILTON_COMPILE_FAIL_CASE == 0
   writable = qd;  // assigning through a mutable view
@@ -45,5 +45,5 @@ int main() {
 #else
 #error "unknown HAMILTON_COMPILE_FAIL_CASE"
 #endif
-  return sink > 0.0 ? 0 : 1;  // uses sink: no unused-variable warning in any case
+  return sink > 0.0 ? 0 : 1;
 }
