@@ -285,7 +285,7 @@ TEST(AttitudeLoopLongRun, ExponentialMatchesClosedFormToRoundoff) {
   const Quaternion<T> q0 = start_attitude().cast<T>();
   const T dt = T(kLoopInterval);
   const Vector3<T> w = kRate;
-  const Quaternion<T> d = detail::half_exponential<T>(dt * w);
+  const Quaternion<T> d = from_rotation_vector(dt * w);
   const Vector3<LD> phi = static_cast<LD>(dt) * w.cast<LD>();
   const LD theta = phi.norm();
   const Vector3<LD> axis = phi / theta;
@@ -416,7 +416,7 @@ template <class T>
 void check_policies() {
   const T dt = T(kLoopInterval);
   const Vector3<T> w = kRate.cast<T>();
-  const Quaternion<LD> d = detail::half_exponential<T>(dt * w).template cast<LD>();
+  const Quaternion<LD> d = from_rotation_vector(dt * w).template cast<LD>();
   const LD growth_exp = d.norm() - 1;  // per step, systematic
   const Vector3<LD> h = static_cast<LD>(T(T(0.5) * dt)) * w.template cast<LD>();
   const LD growth_fo = std::sqrt(1 + h.squaredNorm()) - 1;  // per step, exact

@@ -49,7 +49,7 @@ class Rotation : public ::testing::Test {
   static const test::RotationSets<T>& sets() { return *sets_; }
   static inline test::RotationSets<T>* sets_ = nullptr;
 };
-TYPED_TEST_SUITE(Rotation, test::ScalarTypes);
+TYPED_TEST_SUITE(Rotation, test::ScalarTypes, test::ScalarNames);
 
 template <class T>
 Real rel_diff(const V3<T>& a, const V3R& b, Real scale) {
@@ -289,6 +289,16 @@ TYPED_TEST(Rotation, RotatePointsShapesViewsAndInPlace) {
   Eigen::Matrix<T, 3, Eigen::Dynamic> inplace = fixed;
   rotate_points_into(q, inplace, inplace);
   EXPECT_TRUE((inplace == fixed_out));
+
+  // Below the break-even (N < 3) the per-point fast form: bitwise rotate().
+  for (const int n : {1, 2}) {
+    const Eigen::Matrix<T, 3, Eigen::Dynamic> few = fixed.leftCols(n);
+    const Eigen::Matrix<T, 3, Eigen::Dynamic> few_out = rotate_points(q, few);
+    for (int i = 0; i < n; ++i) EXPECT_EQ(few_out.col(i), rotate(q, few.col(i))) << n;
+    Eigen::Matrix<T, 3, Eigen::Dynamic> few_inplace = few;
+    rotate_points_into(q, few_inplace, few_inplace);
+    EXPECT_TRUE((few_inplace == few_out)) << n;
+  }
 
   // An expression (evaluated by the Ref), and zero points.
   const Eigen::Matrix<T, 3, Eigen::Dynamic> twice = rotate_points(q, T(2) * fixed);

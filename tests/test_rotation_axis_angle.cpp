@@ -46,7 +46,7 @@ class AxisAngleTest : public ::testing::Test {
   static const test::RotationSets<T>& sets() { return *sets_; }
   static inline test::RotationSets<T>* sets_ = nullptr;
 };
-TYPED_TEST_SUITE(AxisAngleTest, test::ScalarTypes);
+TYPED_TEST_SUITE(AxisAngleTest, test::ScalarTypes, test::ScalarNames);
 
 Real pi() { return std::acos(-1.0L); }
 

@@ -51,7 +51,7 @@ class RotationMatrix : public ::testing::Test {
   static const test::RotationSets<T>& sets() { return *sets_; }
   static inline test::RotationSets<T>* sets_ = nullptr;
 };
-TYPED_TEST_SUITE(RotationMatrix, test::ScalarTypes);
+TYPED_TEST_SUITE(RotationMatrix, test::ScalarTypes, test::ScalarNames);
 
 /// |p − canonical(q)|, but up to sign when canonical(q).w is within `resolution` of 0: there the
 /// sign is decided by rounding (the tie rule is discontinuous at w = 0, and an input with

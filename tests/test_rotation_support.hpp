@@ -150,13 +150,6 @@ class MaxError {
   Real max_ = 0;
 };
 
-template <class T>
-const char* scalar_name() {
-  if (std::is_same_v<T, float>) return "float";
-  if (std::is_same_v<T, double>) return "double";
-  return "long double";
-}
-
 /// The reference's own rounding, k ε, added to tolerances only when T is long double (then the
 /// reference has T's precision and its error is not negligible).
 template <class T>

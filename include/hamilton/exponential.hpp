@@ -170,8 +170,12 @@ Quaternion<typename A::Scalar> pow(const QuaternionBase<A>& q, const typename A:
 /// smooth for every φ.
 /// Bad input: φ = 0 gives the identity exactly; NaN or Inf components give all-NaN;
 /// |φ| > sqrt(max) (θ² overflows) gives NaN.
+/// Declared `inline` so that g++ inlines it into the quaternion loop: as a plain template it was
+/// sometimes called out of line there, with φ passed through memory (measured 2.6x slower float
+/// coning updates in bench_quaternion_loop).
 template <class VectorDerived>
-Quaternion<typename VectorDerived::Scalar> from_rotation_vector(const Eigen::MatrixBase<VectorDerived>& phi) noexcept {
+inline Quaternion<typename VectorDerived::Scalar> from_rotation_vector(
+    const Eigen::MatrixBase<VectorDerived>& phi) noexcept {
   using T = typename VectorDerived::Scalar;
   static_assert(VectorDerived::SizeAtCompileTime == 3, "hamilton: a rotation vector has 3 components");
   const auto& p = phi.derived();

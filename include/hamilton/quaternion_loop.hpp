@@ -10,7 +10,7 @@
 //                                       lecture's 4×4 skew matrix. Exact for a rate constant over the step.
 //   integrate_exponential_nav(q, ω_n, dt)  exp(½ ω_n dt) ⊗ q, the same for navigation-frame rates.
 //   apply_rotation_vector(q, φ)         q ⊗ exp(½ φ) for a body rotation vector φ (e.g. coning-compensated).
-// The exponential exp(½ φ) = [cos(θ/2), (sin(θ/2)/θ) φ], θ = |φ|, is evaluated by an even polynomial in θ²
+// The exponential exp(½ φ) = [cos(θ/2), (sin(θ/2)/θ) φ], θ = |φ| (from_rotation_vector), is evaluated by an even polynomial in θ²
 // exact to the last bit for the step angles of a fast loop (detail/half_angle.hpp: no sqrt, no trig call),
 // and by sin/cos above it, so θ = 0 and θ > π are both exact.
 //
@@ -26,23 +26,13 @@
 #include <Eigen/Core>
 
 #include "hamilton/coning.hpp"
-#include "hamilton/detail/half_angle.hpp"
+#include "hamilton/exponential.hpp"
 #include "hamilton/quaternion.hpp"
 #include "hamilton/rotation.hpp"
 
 namespace hamilton {
 
 namespace detail {
-/// exp(½ φ) for a rotation vector φ (rad), unit to within an ulp. Declared `inline` so that
-/// g++ inlines it with the limits of an inline function: as a plain template it was sometimes
-/// called out of line from the loop, with φ passed through memory (measured 2.6x slower float
-/// coning updates in bench_quaternion_loop).
-template <class T>
-inline Quaternion<T> half_exponential(const Vector3<T>& phi) noexcept {
-  const HalfAngleTerms<T> t = half_angle_terms(phi.squaredNorm());
-  return Quaternion<T>(t.cos_half, t.sin_half_over_angle * phi);
-}
-
 /// q ⊗ d for a step d near the identity: the Hamilton product with each component associated
 /// as q_i d_w + (the three small terms), so that the step's increment is formed first and
 /// rounded into q once, where operator* (p₀q₁ + p₁q₀ + p₂q₃ − p₃q₂, left to right) adds the
@@ -88,8 +78,7 @@ template <class A, class VectorDerived>
 typename A::PlainObject integrate_exponential(const QuaternionBase<A>& q,
                                               const Eigen::MatrixBase<VectorDerived>& omega_b,
                                               const typename A::Scalar& dt) noexcept {
-  using T = typename A::Scalar;
-  return detail::multiply_step(q, detail::half_exponential<T>(dt * omega_b));
+  return detail::multiply_step(q, from_rotation_vector(dt * omega_b));
 }
 
 /// exp(½ ω_n dt) ⊗ q: the closed-form step for a navigation-frame rate constant over dt.
@@ -97,16 +86,14 @@ template <class A, class VectorDerived>
 typename A::PlainObject integrate_exponential_nav(const QuaternionBase<A>& q,
                                                   const Eigen::MatrixBase<VectorDerived>& omega_n,
                                                   const typename A::Scalar& dt) noexcept {
-  using T = typename A::Scalar;
-  return detail::multiply_step_nav(detail::half_exponential<T>(dt * omega_n), q);
+  return detail::multiply_step_nav(from_rotation_vector(dt * omega_n), q);
 }
 
 /// q ⊗ exp(½ φ) for a body-frame rotation vector φ (rad) accumulated over the step.
 template <class A, class VectorDerived>
 typename A::PlainObject apply_rotation_vector(const QuaternionBase<A>& q,
                                               const Eigen::MatrixBase<VectorDerived>& phi) noexcept {
-  using T = typename A::Scalar;
-  return detail::multiply_step(q, detail::half_exponential<T>(phi));
+  return detail::multiply_step(q, from_rotation_vector(phi));
 }
 
 // --- Renormalisation -----------------------------------------------------------------------
@@ -171,13 +158,13 @@ class AttitudeLoop {
   /// Body rate ω_b (rad/s) held constant over dt (s): Jordan's exact step.
   template <class VectorDerived>
   void update_rate(const Eigen::MatrixBase<VectorDerived>& omega_b, const T& dt) noexcept {
-    step_body(detail::half_exponential<T>(dt * omega_b));
+    step_body(from_rotation_vector(dt * omega_b));
   }
 
   /// Navigation-frame rate ω_n (rad/s) held constant over dt: exp(½ ω_n dt) ⊗ q.
   template <class VectorDerived>
   void update_nav_rate(const Eigen::MatrixBase<VectorDerived>& omega_n, const T& dt) noexcept {
-    step_nav(detail::half_exponential<T>(dt * omega_n));
+    step_nav(from_rotation_vector(dt * omega_n));
   }
 
   /// Body rate with the lecture's first-order step (pair it with a renormalisation policy).
@@ -192,14 +179,14 @@ class AttitudeLoop {
   template <class VectorDerived>
   void update_increment(const Eigen::MatrixBase<VectorDerived>& delta_theta) noexcept {
     // delta_theta is used in place, not copied (see coning.hpp: a local copy costs a stall in g++).
-    step_body(detail::half_exponential<T>(coning_one_plus_previous(previous_increment(), delta_theta)));
+    step_body(from_rotation_vector(coning_one_plus_previous(previous_increment(), delta_theta)));
     set_previous_increment(delta_theta);
   }
 
   /// Two consecutive increments, one two-sample coning-compensated update.
   template <class D1, class D2>
   void update_increments(const Eigen::MatrixBase<D1>& first, const Eigen::MatrixBase<D2>& second) noexcept {
-    step_body(detail::half_exponential<T>(coning_two_sample(first, second)));
+    step_body(from_rotation_vector(coning_two_sample(first, second)));
     set_previous_increment(second);
   }
 
@@ -207,14 +194,14 @@ class AttitudeLoop {
   template <class D1, class D2, class D3>
   void update_increments(const Eigen::MatrixBase<D1>& first, const Eigen::MatrixBase<D2>& second,
                          const Eigen::MatrixBase<D3>& third) noexcept {
-    step_body(detail::half_exponential<T>(coning_three_sample(first, second, third)));
+    step_body(from_rotation_vector(coning_three_sample(first, second, third)));
     set_previous_increment(third);
   }
 
   /// A body rotation vector φ (rad) computed by the caller (e.g. its own coning algorithm).
   template <class VectorDerived>
   void update_rotation_vector(const Eigen::MatrixBase<VectorDerived>& phi) noexcept {
-    step_body(detail::half_exponential<T>(phi));
+    step_body(from_rotation_vector(phi));
   }
 
   /// Restarts from q_nb, forgetting the previous increment.

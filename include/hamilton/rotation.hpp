@@ -339,6 +339,7 @@ inline Matrix3<typename A::Scalar> to_rotation_matrix(const QuaternionBase<A>& q
 template <class MatrixDerived>
 inline Quaternion<typename MatrixDerived::Scalar> from_rotation_matrix(
     const Eigen::MatrixBase<MatrixDerived>& R) noexcept {
+  using std::copysign;
   using std::sqrt;
   using T = typename MatrixDerived::Scalar;
   static_assert(MatrixDerived::RowsAtCompileTime == 3 && MatrixDerived::ColsAtCompileTime == 3,
@@ -352,23 +353,30 @@ inline Quaternion<typename MatrixDerived::Scalar> from_rotation_matrix(
   const T d2 = -r11 + r22 - r33;  // 4y² − 1
   const T d3 = -r11 - r22 + r33;  // 4z² − 1
   const T half(T(1) / T(2));
-  Quaternion<T> q;
   if (d0 >= d1 && d0 >= d2 && d0 >= d3) {
-    const T s = sqrt(T(1) + d0);  // 2|w|
-    const T f = half / s;         // 1 / (4|w|)
-    q = Quaternion<T>(half * s, (r32 - r23) * f, (r13 - r31) * f, (r21 - r12) * f);
-  } else if (d1 >= d2 && d1 >= d3) {
-    const T s = sqrt(T(1) + d1);
+    const T s = sqrt(T(1) + d0);  // 2w, w ≥ 1/2: already canonical
+    const T f = half / s;         // 1 / (4w)
+    return Quaternion<T>(half * s, (r32 - r23) * f, (r13 - r31) * f, (r21 - r12) * f);
+  }
+  // Another component is the largest. Its square root is given the sign of 4w·(it) (the
+  // difference t), which makes w = t·f ≥ 0 without a data-dependent branch; canonical() then
+  // only settles the tie w = 0 (half turns), a predictable test.
+  Quaternion<T> q;
+  if (d1 >= d2 && d1 >= d3) {
+    const T t = r32 - r23;  // 4wx
+    const T s = copysign(sqrt(T(1) + d1), t);
     const T f = half / s;
-    q = Quaternion<T>((r32 - r23) * f, half * s, (r12 + r21) * f, (r13 + r31) * f);
+    q = Quaternion<T>(t * f, half * s, (r12 + r21) * f, (r13 + r31) * f);
   } else if (d2 >= d3) {
-    const T s = sqrt(T(1) + d2);
+    const T t = r13 - r31;  // 4wy
+    const T s = copysign(sqrt(T(1) + d2), t);
     const T f = half / s;
-    q = Quaternion<T>((r13 - r31) * f, (r12 + r21) * f, half * s, (r23 + r32) * f);
+    q = Quaternion<T>(t * f, (r12 + r21) * f, half * s, (r23 + r32) * f);
   } else {  // also the NaN path: every comparison above is false
-    const T s = sqrt(T(1) + d3);
+    const T t = r21 - r12;  // 4wz
+    const T s = copysign(sqrt(T(1) + d3), t);
     const T f = half / s;
-    q = Quaternion<T>((r21 - r12) * f, (r13 + r31) * f, (r23 + r32) * f, half * s);
+    q = Quaternion<T>(t * f, (r13 + r31) * f, (r23 + r32) * f, half * s);
   }
   return canonical(q);
 }
@@ -486,11 +494,15 @@ inline RotationMatrixCheck<typename MatrixDerived::Scalar> checked_from_rotation
 /// or the top three rows of a 4×N homogeneous matrix bind without a copy; any other
 /// expression is evaluated into a temporary by the Ref (which allocates for dynamic N).
 /// out may be the same memory as points (in place); no other overlap.
-/// Matrix path: R = to_rotation_matrix(q) once (12 multiplications), then 9 multiplications
-/// and 6 additions per point against rotate()'s 15 and 15; measured faster than rotate() per
-/// point from N = 3 on and 3–4× faster from N = 16 (benchmarks/bench_rotation.cpp,
-/// points_break_even). It is the same matrix as rotate's fast form, so the results agree with
-/// rotate(q, p) to rounding for every q; same non-unit and NaN behaviour as rotate.
+/// From N = 3 points on, the matrix path: R = to_rotation_matrix(q) once (12 multiplications),
+/// then 9 multiplications and 6 additions per point against rotate()'s 15 and 15. Measured
+/// (benchmarks/bench_rotation.cpp, points_break_even, g++ 12 -O3, SSE2): rotate() per point is
+/// ~25% faster for N = 1, 2, the two break even at N = 3–4, the matrix path is 1.6× (double)
+/// and 2.5× (float) faster at N = 8 and 2× / 4.5× at N = 64; so N < 3 takes rotate(), which is
+/// bitwise rotate(q, p). It is the same matrix as rotate's fast form, so the results agree with
+/// rotate(q, p) to rounding for every N and every q; same non-unit and NaN behaviour as rotate.
+/// For 10⁴ points it is 1.4× (double) and 3× (float) faster than Eigen's
+/// q.toRotationMatrix() * P, which goes through the general matrix product.
 template <class A>
 inline void rotate_points_into(
     const QuaternionBase<A>& q,
@@ -498,11 +510,21 @@ inline void rotate_points_into(
     Eigen::Ref<Eigen::Matrix<typename A::Scalar, 3, Eigen::Dynamic>, 0, Eigen::OuterStride<>> out) noexcept {
   using T = typename A::Scalar;
   eigen_assert(out.cols() == points.cols());
+  const Eigen::Index n = points.cols();
+  if (n < 3) {  // below the measured break-even the matrix costs more than it saves
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const Vector3<T> p = detail::fast_rotate(q.w(), q.x(), q.y(), q.z(), points.coeff(0, i), points.coeff(1, i),
+                                               points.coeff(2, i));
+      out.coeffRef(0, i) = p.x();
+      out.coeffRef(1, i) = p.y();
+      out.coeffRef(2, i) = p.z();
+    }
+    return;
+  }
   const Matrix3<T> r = to_rotation_matrix(q);
   const T r00 = r(0, 0), r01 = r(0, 1), r02 = r(0, 2);
   const T r10 = r(1, 0), r11 = r(1, 1), r12 = r(1, 2);
   const T r20 = r(2, 0), r21 = r(2, 1), r22 = r(2, 2);
-  const Eigen::Index n = points.cols();
   for (Eigen::Index i = 0; i < n; ++i) {
     const T x = points.coeff(0, i), y = points.coeff(1, i), z = points.coeff(2, i);
     out.coeffRef(0, i) = r00 * x + r01 * y + r02 * z;
