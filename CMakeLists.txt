@@ -21,6 +21,7 @@ option(HAMILTON_INSTALL "Generate the install target" ${HAMILTON_IS_TOP_LEVEL})
 option(HAMILTON_BUILD_EXAMPLES "Build the examples" ${HAMILTON_IS_TOP_LEVEL})
 option(HAMILTON_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" OFF)
 option(HAMILTON_WERROR "Treat warnings as errors on hamilton's own targets" OFF)
+option(HAMILTON_HEADER_CHECK "With the tests: compile every public header alone (target hamilton_header_check)" ON)
 
 find_package(Eigen3 REQUIRED NO_MODULE)  # unversioned: Eigen 5's version file rejects 3.x requests
 if(Eigen3_VERSION VERSION_LESS 3.3)

@@ -3,9 +3,9 @@
 // same binary: one vector, 10⁴ points, matrix both ways, axis–angle both ways, nearest
 // rotation of a drifted matrix, two vectors, angular distance; float and double.
 // Names are "<operation>/<scalar>/hamilton|eigen"; the ratio table at the end pairs them.
-// The "points_break_even/*" family (hamilton only) compares rotate() per point against the
-// matrix path of rotate_points_into for small N; it is what rotation.hpp's comment on the
-// break-even refers to.
+// The "points_break_even/*" family (hamilton only) compares, for small N, rotate() per point,
+// the matrix path (R once, R p per point) and rotate_points_into, which switches between them;
+// it is what rotation.hpp's comment on the break-even refers to.
 //
 // Run: bench_rotation --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
@@ -180,7 +180,9 @@ void points_eigen(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kManyPoints);
 }
 
-// Break-even of the matrix path: N points by rotate() one at a time vs rotate_points_into.
+// Break-even of the matrix path, for small N: rotate() per point, the matrix path written out
+// (R once, then R p per point), and rotate_points_into, which picks between the two (N < 3:
+// per point).
 template <class T>
 void break_even_rotate_loop(benchmark::State& state) {
   const auto qs = hamilton::bench::random_unit_quaternions<T>();
@@ -197,7 +199,22 @@ void break_even_rotate_loop(benchmark::State& state) {
   }
 }
 template <class T>
-void break_even_matrix(benchmark::State& state) {
+void break_even_matrix_path(benchmark::State& state) {
+  const auto qs = hamilton::bench::random_unit_quaternions<T>();
+  const Eigen::Index n = state.range(0);
+  const auto p = random_points<T>(n);
+  Eigen::Matrix<T, 3, Eigen::Dynamic> out(3, n);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Mat3<T> r = hamilton::to_rotation_matrix(qs[i & kInputMask]);
+    for (Eigen::Index k = 0; k < n; ++k) out.col(k).noalias() = r * p.col(k);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    ++i;
+  }
+}
+template <class T>
+void break_even_rotate_points(benchmark::State& state) {
   const auto qs = hamilton::bench::random_unit_quaternions<T>();
   const Eigen::Index n = state.range(0);
   const auto p = random_points<T>(n);
@@ -401,7 +418,8 @@ void register_all(const std::string& s) {
   RegisterBenchmark(("angular_distance/" + s + "/eigen").c_str(), distance_eigen<T>);
   for (const int n : {1, 2, 3, 4, 8, 16, 64}) {
     RegisterBenchmark(("points_break_even/" + s + "/rotate_loop").c_str(), break_even_rotate_loop<T>)->Arg(n);
-    RegisterBenchmark(("points_break_even/" + s + "/matrix").c_str(), break_even_matrix<T>)->Arg(n);
+    RegisterBenchmark(("points_break_even/" + s + "/matrix_path").c_str(), break_even_matrix_path<T>)->Arg(n);
+    RegisterBenchmark(("points_break_even/" + s + "/rotate_points").c_str(), break_even_rotate_points<T>)->Arg(n);
   }
 }
 

@@ -3,7 +3,11 @@
 # HAMILTON_WERROR). A header that relies on an include it does not make, or that warns, breaks
 # the build. Each unit includes its header twice (#pragma once must hold) and all units are
 # linked into one program, so a non-inline definition in a header fails at link time.
-# Included from tests/CMakeLists.txt: built by default whenever the tests are.
+# Included from tests/CMakeLists.txt: built by default whenever the tests are, unless
+# HAMILTON_HEADER_CHECK is OFF (CI's sanitizer build, which adds nothing to a compile-only check).
+if(NOT HAMILTON_HEADER_CHECK)
+  return()
+endif()
 file(GLOB_RECURSE _hamilton_public_headers CONFIGURE_DEPENDS
   "${PROJECT_SOURCE_DIR}/include/hamilton/*.hpp" "${PROJECT_SOURCE_DIR}/include/hamilton/*.h")
 list(SORT _hamilton_public_headers)

@@ -726,9 +726,9 @@ TYPED_TEST(Algebra, IsApproxUsesEigensRelativeTolerance) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// The float product's and conjugate's vector paths (quaternion.hpp, detail::product_float4,
-// conjugate_float4) must give exactly the scalar formulas' bits, signed zeros included, on
-// random and on special inputs.
+// The float vector paths (quaternion.hpp, detail::product_float4, conjugate_float4,
+// divide_float4: product, conjugate, inverse, normalized, division by a scalar) must give
+// exactly the scalar formulas' bits, signed zeros included, on random and on special inputs.
 
 std::uint32_t bits_of(float f) {
   std::uint32_t b;
@@ -744,6 +744,18 @@ Quaternion<float> scalar_formula(const Quaternion<float>& p, const Quaternion<fl
                            p.w() * q.z() + p.x() * q.y() - p.y() * q.x() + p.z() * q.w());
 }
 
+/// The header's inverse, normalized and scalar division, in scalar float, in the header's order.
+Quaternion<float> scalar_inverse(const Quaternion<float>& q) {
+  const float n2 = q.w() * q.w() + q.x() * q.x() + q.y() * q.y() + q.z() * q.z();
+  return Quaternion<float>(q.w() / n2, -q.x() / n2, -q.y() / n2, -q.z() / n2);
+}
+Quaternion<float> scalar_divided(const Quaternion<float>& q, float s) {
+  return Quaternion<float>(q.w() / s, q.x() / s, q.y() / s, q.z() / s);
+}
+Quaternion<float> scalar_normalized(const Quaternion<float>& q) {
+  return scalar_divided(q, std::sqrt(q.w() * q.w() + q.x() * q.x() + q.y() * q.y() + q.z() * q.z()));
+}
+
 ::testing::AssertionResult same_bits(const Quaternion<float>& a, const Quaternion<float>& b) {
   for (int i = 0; i < 4; ++i) {
     const float u = a.data()[i], v = b.data()[i];
@@ -753,7 +765,7 @@ Quaternion<float> scalar_formula(const Quaternion<float>& p, const Quaternion<fl
   return ::testing::AssertionSuccess();
 }
 
-TEST(FloatFastPath, ProductAndConjugateAreBitwiseTheFormulas) {
+TEST(FloatFastPath, ResultsAreBitwiseTheScalarFormulas) {
 #if defined(HAMILTON_SIMD_FLOAT)
   std::printf("[  info    ] float product at run time: four-lane vector path\n");
 #else
@@ -766,6 +778,10 @@ TEST(FloatFastPath, ProductAndConjugateAreBitwiseTheFormulas) {
       const Quaternion<float> p = random_input<float>(kind, rng), q = random_input<float>(kind, rng);
       ASSERT_TRUE(same_bits(p * q, scalar_formula(p, q)));
       ASSERT_TRUE(same_bits(p.conjugate(), Quaternion<float>(p.w(), -p.x(), -p.y(), -p.z())));
+      ASSERT_TRUE(same_bits(p.inverse(), scalar_inverse(p)));
+      ASSERT_TRUE(same_bits(p.normalized(), scalar_normalized(p)));
+      ASSERT_TRUE(same_bits(p / q.w(), scalar_divided(p, q.w())));
+      ASSERT_TRUE(same_bits(p / q, scalar_formula(p, q.conjugate()) / q.squared_norm()));
       // Through views (unaligned, const), too.
       float buffer[9] = {0, p.w(), p.x(), p.y(), p.z(), q.w(), q.x(), q.y(), q.z()};
       ASSERT_TRUE(
@@ -783,6 +799,9 @@ TEST(FloatFastPath, ProductAndConjugateAreBitwiseTheFormulas) {
     const Quaternion<float> p(c[0], c[1], c[2], c[3]), q(c[4], c[5], c[6], c[7]);
     ASSERT_TRUE(same_bits(p * q, scalar_formula(p, q)));
     ASSERT_TRUE(same_bits(p.conjugate(), Quaternion<float>(p.w(), -p.x(), -p.y(), -p.z())));
+    ASSERT_TRUE(same_bits(p.inverse(), scalar_inverse(p)));
+    ASSERT_TRUE(same_bits(p.normalized(), scalar_normalized(p)));
+    ASSERT_TRUE(same_bits(p / q.x(), scalar_divided(p, q.x())));
   }
 }
 

@@ -46,7 +46,9 @@ class QuaternionMap;
 //   p q = p₀ (q₀, q₁, q₂, q₃) + p₁ (−q₁, q₀, −q₃, q₂) + p₂ (−q₂, q₃, q₀, −q₁) + p₃ (−q₃, −q₂, q₁, q₀),
 // and a − b·c is a + b·(−c) exactly in IEEE arithmetic, so every lane rounds exactly as the
 // scalar formula does: the results are bit for bit the same. The conjugate flips three sign
-// bits with one xor (3 instructions instead of 13). Constant evaluation and every other scalar
+// bits with one xor (3 instructions instead of 13); inverse(), normalized() and division by a
+// scalar divide all four lanes at once (Clang 14 otherwise emits two half-used divps). Each lane
+// is the same IEEE operation as in the scalar code. Constant evaluation and every other scalar
 // type take the scalar formulas. For double the compilers' scalar product is already within
 // ~15% of Eigen's SSE2 one and a two-lane version gained nothing. HAMILTON_NO_SIMD disables this.
 #if !defined(HAMILTON_NO_SIMD) && (defined(__GNUC__) || defined(__clang__)) && defined(__has_builtin) && \
@@ -86,6 +88,17 @@ inline void product_float4(const float* p, const float* q, float* out) noexcept 
   std::memcpy(out, &r, sizeof r);
 }
 
+/// out = (q₀, ±q₁, ±q₂, ±q₃) / s lane by lane (the signs flipped when `conjugate`), for four
+/// floats at q and out: one four-lane division where the compilers emit two or four.
+inline void divide_float4(const float* q, float s, bool conjugate, float* out) noexcept {
+  constexpr std::uint32_t m = 0x80000000u;
+  Float4 a;
+  std::memcpy(&a, q, sizeof a);
+  if (conjugate) a = flip_signs(a, Uint4{0, m, m, m});
+  a = a / Float4{s, s, s, s};
+  std::memcpy(out, &a, sizeof a);
+}
+
 /// out = q* (sign bits of x, y, z flipped) for four floats at q and out.
 inline void conjugate_float4(const float* q, float* out) noexcept {
   constexpr std::uint32_t s = 0x80000000u;
@@ -112,6 +125,24 @@ struct QuaternionTraits<QuaternionMap<T>> {
   using Scalar = std::remove_const_t<T>;
   static constexpr bool kWritable = !std::is_const_v<T>;
 };
+}  // namespace detail
+
+namespace detail {
+/// (c₀, ±c₁, ±c₂, ±c₃) / s for the four coefficients at c, as a Q (the vector part negated when
+/// `conjugate`): the divisions of inverse(), normalized() and division by a scalar.
+template <class Q, class S>
+constexpr Q divided(const S* c, const S& s, bool conjugate) noexcept {
+#if defined(HAMILTON_SIMD_FLOAT)
+  if constexpr (std::is_same_v<S, float>) {
+    if (!__builtin_is_constant_evaluated()) {
+      Q r;
+      divide_float4(c, s, conjugate, r.data());
+      return r;
+    }
+  }
+#endif
+  return conjugate ? Q(c[0] / s, -c[1] / s, -c[2] / s, -c[3] / s) : Q(c[0] / s, c[1] / s, c[2] / s, c[3] / s);
+}
 }  // namespace detail
 
 /// The algebra of a quaternion q = w + x i + y j + z k, written once for every storage.
@@ -181,15 +212,13 @@ class QuaternionBase {
   /// Zero or NaN q: all-NaN; ±Inf component: NaN there, ±0 elsewhere; |q|² overflowing: ±0
   /// (checked_inverse reports all of these).
   constexpr PlainObject inverse() const noexcept {
-    const Scalar n2 = squared_norm();
-    return PlainObject(w() / n2, -x() / n2, -y() / n2, -z() / n2);
+    return detail::divided<PlainObject>(&w(), squared_norm(), true);
   }
 
   /// q / |q|. Zero or NaN q: all-NaN; ±Inf component: NaN there, ±0 elsewhere; |q|²
   /// overflowing: ±0 (checked_normalized reports all of these).
   PlainObject normalized() const noexcept {
-    const Scalar n = norm();
-    return PlainObject(w() / n, x() / n, y() / n, z() / n);
+    return detail::divided<PlainObject>(&w(), norm(), false);
   }
 
   /// Normalises in place (same bad-input behaviour as normalized()).
@@ -230,7 +259,7 @@ class QuaternionBase {
     return derived() = PlainObject(w() * s, x() * s, y() * s, z() * s);
   }
   constexpr Derived& operator/=(const Scalar& s) noexcept {
-    return derived() = PlainObject(w() / s, x() / s, y() / s, z() / s);
+    return derived() = detail::divided<PlainObject>(&w(), s, false);
   }
 
   constexpr const Derived& derived() const noexcept { return static_cast<const Derived&>(*this); }
