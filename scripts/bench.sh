@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # hamilton's main job, as the README says: installs missing Debian packages, builds the
 # benchmarks (Release, g++) in build-bench/ and runs the attitude-loop benchmark runner
-# (benchmarks/attitude_loop); until that exists, the algebra micro-benchmarks (bench_algebra).
+# (benchmarks/attitude_loop).
 # Arguments are passed to the program:
 #   bash scripts/bench.sh                      # the default run
 #   bash scripts/bench.sh --duration 2 --json out.json
@@ -10,14 +10,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 bash "$HAMILTON_ROOT/scripts/install-deps.sh"
 
-if [[ -f "$HAMILTON_ROOT/benchmarks/attitude_loop.cpp" ]]; then
-  target=attitude_loop
-elif [[ -f "$HAMILTON_ROOT/benchmarks/bench_algebra.cpp" ]]; then
-  target=bench_algebra
-else
-  echo "bench.sh: neither benchmarks/attitude_loop.cpp nor benchmarks/bench_algebra.cpp exists" >&2
-  exit 1
-fi
+target=attitude_loop
 
 build_dir="$HAMILTON_ROOT/build-bench"
 hamilton_configure "$build_dir" g++ -DCMAKE_BUILD_TYPE=Release \

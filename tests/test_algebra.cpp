@@ -232,7 +232,7 @@ void for_each_input(F&& f) {
 
 template <class T>
 class Algebra : public ::testing::Test {};
-TYPED_TEST_SUITE(Algebra, ScalarTypes);
+TYPED_TEST_SUITE(Algebra, ScalarTypes, test::ScalarNames);
 
 // ---------------------------------------------------------------------------------------------
 // 2.8.1 and 2.7.2: the units, exactly.

@@ -318,7 +318,8 @@ void check_dual() {
 template <class T>
 class DualDerivatives : public ::testing::Test {};
 using Operations = ::testing::Types<Product, Norm, Normalized, Inverse, Division, LeftDivision>;
-TYPED_TEST_SUITE(DualDerivatives, Operations);
+// The empty third argument selects gtest's default names and keeps clang -Wpedantic quiet in C++17.
+TYPED_TEST_SUITE(DualDerivatives, Operations, );
 
 TYPED_TEST(DualDerivatives, MatchAnalyticDerivatives) { check_dual<TypeParam>(); }
 
@@ -330,7 +331,7 @@ TYPED_TEST(DualDerivatives, MatchAnalyticDerivatives) { check_dual<TypeParam>();
 // (2.3e-13) leaves room for the constant; a wrong formula would be off by O(1).
 template <class T>
 class AnalyticDerivatives : public ::testing::Test {};
-TYPED_TEST_SUITE(AnalyticDerivatives, Operations);
+TYPED_TEST_SUITE(AnalyticDerivatives, Operations, );
 
 TYPED_TEST(AnalyticDerivatives, MatchFiniteDifferences) {
   using Op = TypeParam;
@@ -439,7 +440,7 @@ void check_jet() {
 
 template <class T>
 class JetDerivatives : public ::testing::Test {};
-TYPED_TEST_SUITE(JetDerivatives, Operations);
+TYPED_TEST_SUITE(JetDerivatives, Operations, );
 
 TYPED_TEST(JetDerivatives, JacobianMatchesAnalyticDerivatives) { check_jet<TypeParam>(); }
 

@@ -47,7 +47,7 @@ class BadInput : public ::testing::Test {
   static T sqrt_max() { return std::sqrt(std::numeric_limits<T>::max()); }
   static T sqrt_min() { return std::sqrt(std::numeric_limits<T>::min()); }
 };
-TYPED_TEST_SUITE(BadInput, ScalarTypes);
+TYPED_TEST_SUITE(BadInput, ScalarTypes, test::ScalarNames);
 
 TYPED_TEST(BadInput, ZeroGivesAllNaN) {
   using T = TypeParam;

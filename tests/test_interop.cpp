@@ -20,7 +20,7 @@ namespace {
 
 template <class T>
 class Interop : public ::testing::Test {};
-TYPED_TEST_SUITE(Interop, ScalarTypes);
+TYPED_TEST_SUITE(Interop, ScalarTypes, test::ScalarNames);
 
 TYPED_TEST(Interop, ConversionsAreExplicitOnly) {
   using T = TypeParam;

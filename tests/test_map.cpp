@@ -46,7 +46,7 @@ Quaternion<T> at_offset_3(const State<T>& x) {
 
 template <class T>
 class Map : public ::testing::Test {};
-TYPED_TEST_SUITE(Map, ScalarTypes);
+TYPED_TEST_SUITE(Map, ScalarTypes, test::ScalarNames);
 
 TYPED_TEST(Map, TypeTraits) {
   using T = TypeParam;

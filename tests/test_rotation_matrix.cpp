@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <vector>
@@ -281,9 +282,11 @@ TYPED_TEST(RotationMatrix, NearestRotationOfDriftedMatricesMatchesSvd) {
   // a rough calibration.
   for (const double drift : {1e-10, 1e-6, 1e-3, 1e-2, 0.1}) {
     if (drift < 100 * static_cast<double>(eps<T>())) continue;  // below rounding: the exact-rotation test
-    MaxError<T> err(std::string("nearest_rotation_quaternion vs long double SVD, drift ") + std::to_string(drift) +
-                    ", " + test::scalar_name<T>());
-    MaxError<T> gain(std::string("  its Frobenius distance - SVD's, drift ") + std::to_string(drift) + ", " +
+    char label[32];
+    std::snprintf(label, sizeof label, "%g", drift);
+    MaxError<T> err(std::string("nearest_rotation_quaternion vs long double SVD, drift ") + label + ", " +
+                    test::scalar_name<T>());
+    MaxError<T> gain(std::string("nearest_rotation_quaternion Frobenius distance - SVD's, drift ") + label + ", " +
                      test::scalar_name<T>());
     std::uniform_real_distribution<double> u(-drift, drift);
     for (int i = 0; i < 20000; ++i) {

@@ -496,12 +496,13 @@ inline RotationMatrixCheck<typename MatrixDerived::Scalar> checked_from_rotation
 /// out may be the same memory as points (in place); no other overlap.
 /// From N = 3 points on, the matrix path: R = to_rotation_matrix(q) once (12 multiplications),
 /// then 9 multiplications and 6 additions per point against rotate()'s 15 and 15. Measured
-/// (benchmarks/bench_rotation.cpp, points_break_even, g++ 12 -O3, SSE2): rotate() per point is
-/// ~25% faster for N = 1, 2, the two break even at N = 3–4, the matrix path is 1.6× (double)
-/// and 2.5× (float) faster at N = 8 and 2× / 4.5× at N = 64; so N < 3 takes rotate(), which is
-/// bitwise rotate(q, p). It is the same matrix as rotate's fast form, so the results agree with
-/// rotate(q, p) to rounding for every N and every q; same non-unit and NaN behaviour as rotate.
-/// For 10⁴ points it is 1.4× (double) and 3× (float) faster than Eigen's
+/// (benchmarks/bench_rotation.cpp, points_break_even; g++ 12 -O3, SSE2, CPU-time medians):
+/// for N = 1, 2 rotate() per point is faster (3 ns against 9 ns for N = 1 in double), the two
+/// break even at N = 3–4, and from there this loop beats per-point rotate() by 1.6× (double)
+/// and 2.7× (float) at N = 8 and 2.4× / 5.3× at N = 64. So N < 3 takes rotate() (bitwise its
+/// result). It is the same matrix as rotate's fast form, so the results agree with rotate(q, p)
+/// to rounding for every N and every q; same non-unit and NaN behaviour as rotate.
+/// For 10⁴ points it is 1.3× (double) and 2.5× (float) faster than Eigen's
 /// q.toRotationMatrix() * P, which goes through the general matrix product.
 template <class A>
 inline void rotate_points_into(
