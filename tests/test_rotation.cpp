@@ -36,19 +36,7 @@ using V3 = Eigen::Matrix<T, 3, 1>;
 using V3R = Eigen::Matrix<Real, 3, 1>;
 
 template <class T>
-class Rotation : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    auto rng = test::make_rng();
-    sets_ = new test::RotationSets<T>(test::make_rotation_sets<T>(rng));
-  }
-  static void TearDownTestSuite() {
-    delete sets_;
-    sets_ = nullptr;
-  }
-  static const test::RotationSets<T>& sets() { return *sets_; }
-  static inline test::RotationSets<T>* sets_ = nullptr;
-};
+class Rotation : public test::RotationSetsFixture<T> {};
 TYPED_TEST_SUITE(Rotation, test::ScalarTypes, test::ScalarNames);
 
 template <class T>

@@ -33,19 +33,7 @@ using V3 = Eigen::Matrix<T, 3, 1>;
 using V3R = Eigen::Matrix<Real, 3, 1>;
 
 template <class T>
-class AxisAngleTest : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    auto rng = test::make_rng();
-    sets_ = new test::RotationSets<T>(test::make_rotation_sets<T>(rng));
-  }
-  static void TearDownTestSuite() {
-    delete sets_;
-    sets_ = nullptr;
-  }
-  static const test::RotationSets<T>& sets() { return *sets_; }
-  static inline test::RotationSets<T>* sets_ = nullptr;
-};
+class AxisAngleTest : public test::RotationSetsFixture<T> {};
 TYPED_TEST_SUITE(AxisAngleTest, test::ScalarTypes, test::ScalarNames);
 
 Real pi() { return std::acos(-1.0L); }

@@ -39,19 +39,7 @@ using M3 = Eigen::Matrix<T, 3, 3>;
 using M3R = Eigen::Matrix<Real, 3, 3>;
 
 template <class T>
-class RotationMatrix : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    auto rng = test::make_rng();
-    sets_ = new test::RotationSets<T>(test::make_rotation_sets<T>(rng));
-  }
-  static void TearDownTestSuite() {
-    delete sets_;
-    sets_ = nullptr;
-  }
-  static const test::RotationSets<T>& sets() { return *sets_; }
-  static inline test::RotationSets<T>* sets_ = nullptr;
-};
+class RotationMatrix : public test::RotationSetsFixture<T> {};
 TYPED_TEST_SUITE(RotationMatrix, test::ScalarTypes, test::ScalarNames);
 
 /// |p − canonical(q)|, but up to sign when canonical(q).w is within `resolution` of 0: there the

@@ -165,4 +165,20 @@ Real sign_free_diff(const QuaternionBase<A>& p, const QuaternionBase<B>& q) {
   return std::min((pr.coeffs() - qr.coeffs()).cwiseAbs().maxCoeff(), (pr.coeffs() + qr.coeffs()).cwiseAbs().maxCoeff());
 }
 
+/// A typed fixture holding one RotationSets<T> for the whole suite (built once, from the seed).
+template <class T>
+class RotationSetsFixture : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    auto rng = make_rng();
+    sets_ = new RotationSets<T>(make_rotation_sets<T>(rng));
+  }
+  static void TearDownTestSuite() {
+    delete sets_;
+    sets_ = nullptr;
+  }
+  static const RotationSets<T>& sets() { return *sets_; }
+  static inline RotationSets<T>* sets_ = nullptr;
+};
+
 }  // namespace hamilton::test
