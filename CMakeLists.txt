@@ -25,9 +25,17 @@ if(HAMILTON_IS_TOP_LEVEL AND NOT _hamilton_multi_config AND NOT CMAKE_BUILD_TYPE
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (Debug, Release, RelWithDebInfo, MinSizeRel)" FORCE)
 endif()
 
-option(HAMILTON_BUILD_TESTS "Build the tests (also needs BUILD_TESTING)" ${HAMILTON_IS_TOP_LEVEL})
+# Under colcon (which sets COLCON=1 in its environment) hamilton is almost always a dependency
+# of the workspace's own packages: a plain `colcon build` installs the headers only, in seconds.
+# Its tests and examples are a choice there: colcon build --cmake-args -DHAMILTON_BUILD_TESTS=ON
+# (then `colcon test` runs the suite) and -DHAMILTON_BUILD_EXAMPLES=ON.
+set(_hamilton_develop ${HAMILTON_IS_TOP_LEVEL})
+if(DEFINED ENV{COLCON})
+  set(_hamilton_develop OFF)
+endif()
+option(HAMILTON_BUILD_TESTS "Build the tests (also needs BUILD_TESTING)" ${_hamilton_develop})
 option(HAMILTON_INSTALL "Generate the install target" ${HAMILTON_IS_TOP_LEVEL})
-option(HAMILTON_BUILD_EXAMPLES "Build the examples" ${HAMILTON_IS_TOP_LEVEL})
+option(HAMILTON_BUILD_EXAMPLES "Build the examples" ${_hamilton_develop})
 option(HAMILTON_BUILD_BENCHMARKS "Build the benchmarks (needs Google Benchmark)" OFF)
 option(HAMILTON_WERROR "Treat warnings as errors on hamilton's own targets" OFF)
 option(HAMILTON_HEADER_CHECK "With the tests: compile every public header alone (target hamilton_header_check)" ON)

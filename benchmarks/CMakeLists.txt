@@ -23,10 +23,10 @@ endforeach()
 
 # The attitude-loop benchmark runner (the README's main job): its own main and options
 # (--duration, --paced, --spin-us, --float, --json), so no benchmark_main. Its sources live in
-# attitude_loop/, one concern a file; tests/ holds coning_oracle.hpp, the analytic coning truth
+# attitude_loop/, one concern a file; tests/support/ holds coning_oracle.hpp, the analytic coning truth
 # shared with tests/test_coning.cpp.
 add_executable(attitude_loop attitude_loop/main.cpp)
-target_include_directories(attitude_loop PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/attitude_loop" "${PROJECT_SOURCE_DIR}/tests")
+target_include_directories(attitude_loop PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/attitude_loop" "${PROJECT_SOURCE_DIR}/tests/support")
 target_link_libraries(attitude_loop PRIVATE hamilton::hamilton hamilton_warnings)
 
 # GLM's headers as system headers: its code is not held to hamilton's warning flags.

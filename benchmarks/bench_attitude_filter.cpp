@@ -95,22 +95,9 @@ void update_direction(benchmark::State& state) {
   benchmark::DoNotOptimize(f);
 }
 
-/// Console output, plus the median (or single-run) CPU time of every benchmark by name.
-class LoopRatioReporter : public benchmark::ConsoleReporter {
+/// hb::MedianReporter with the table of ratios to the bare loop.
+class LoopRatioReporter : public hb::MedianReporter {
  public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    ConsoleReporter::ReportRuns(runs);
-    for (const Run& run : runs) {
-      if (run.error_occurred) continue;
-      const bool is_median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
-      const bool is_single = run.run_type == Run::RT_Iteration;
-      if (!is_median && !is_single) continue;
-      const std::string name = run.run_name.str();
-      if (is_single && medians_.count(name) != 0) continue;
-      medians_[name] = run.GetAdjustedCPUTime() * 1e9 / benchmark::GetTimeUnitMultiplier(run.time_unit);
-    }
-  }
-
   /// "operation/scalar  ns  ratio to loop/scalar".
   void print_table() const {
     std::printf("\n%-28s %10s %14s\n", "operation/scalar (median CPU)", "ns", "ratio to loop");
@@ -124,9 +111,6 @@ class LoopRatioReporter : public benchmark::ConsoleReporter {
       }
     }
   }
-
- private:
-  std::map<std::string, double> medians_;
 };
 
 template <class T>

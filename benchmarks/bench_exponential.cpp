@@ -66,47 +66,36 @@ std::vector<Quaternion<T>> nearby(const std::vector<Quaternion<T>>& qs) {
 template <class T>
 void from_rotation_vector_hamilton(benchmark::State& state, double scale) {
   const auto phis = random_vectors<T>(scale);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Quaternion<T> q = from_rotation_vector(phis[i++ & kInputMask]);
-    benchmark::DoNotOptimize(q);
-  }
+  cycle_inputs<const Quaternion<T>>(state,
+                                    [&](std::size_t k) -> Quaternion<T> { return from_rotation_vector(phis[k]); });
   state.SetItemsProcessed(state.iterations());
 }
 
 template <class T>
 void from_rotation_vector_eigen(benchmark::State& state, double scale) {
   const auto phis = random_vectors<T>(scale);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const V3<T>& phi = phis[i++ & kInputMask];
+  cycle_inputs<const Eigen::Quaternion<T>>(state, [&](std::size_t k) -> Eigen::Quaternion<T> {
+    const V3<T>& phi = phis[k];
     const T angle = phi.norm();
-    const Eigen::Quaternion<T> q(Eigen::AngleAxis<T>(angle, phi / angle));
-    benchmark::DoNotOptimize(q);
-  }
+    return Eigen::Quaternion<T>(Eigen::AngleAxis<T>(angle, phi / angle));
+  });
   state.SetItemsProcessed(state.iterations());
 }
 
 template <class T>
 void to_rotation_vector_hamilton(benchmark::State& state) {
   const auto qs = random_unit_quaternions<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const V3<T> phi = to_rotation_vector(qs[i++ & kInputMask]);
-    benchmark::DoNotOptimize(phi);
-  }
+  cycle_inputs<const V3<T>>(state, [&](std::size_t k) -> V3<T> { return to_rotation_vector(qs[k]); });
   state.SetItemsProcessed(state.iterations());
 }
 
 template <class T>
 void to_rotation_vector_eigen(benchmark::State& state) {
   const auto qs = as_eigen(random_unit_quaternions<T>());
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Eigen::AngleAxis<T> aa(qs[i++ & kInputMask]);
-    const V3<T> phi = aa.angle() * aa.axis();
-    benchmark::DoNotOptimize(phi);
-  }
+  cycle_inputs<const V3<T>>(state, [&](std::size_t k) -> V3<T> {
+    const Eigen::AngleAxis<T> aa(qs[k]);
+    return aa.angle() * aa.axis();
+  });
   state.SetItemsProcessed(state.iterations());
 }
 
@@ -117,12 +106,7 @@ void slerp_hamilton(benchmark::State& state, bool near) {
   const auto as = random_unit_quaternions<T>();
   const auto bs = near ? nearby(as) : random_unit_quaternions<T>(kSeed + 7);
   const auto ts = random_parameters<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const std::size_t k = i++ & kInputMask;
-    const Quaternion<T> q = slerp(as[k], bs[k], ts[k]);
-    benchmark::DoNotOptimize(q);
-  }
+  cycle_inputs<const Quaternion<T>>(state, [&](std::size_t k) -> Quaternion<T> { return slerp(as[k], bs[k], ts[k]); });
   state.SetItemsProcessed(state.iterations());
 }
 
@@ -132,12 +116,8 @@ void slerp_eigen(benchmark::State& state, bool near) {
   const auto ae = as_eigen(as);
   const auto be = as_eigen(near ? nearby(as) : random_unit_quaternions<T>(kSeed + 7));
   const auto ts = random_parameters<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const std::size_t k = i++ & kInputMask;
-    const Eigen::Quaternion<T> q = ae[k].slerp(ts[k], be[k]);
-    benchmark::DoNotOptimize(q);
-  }
+  cycle_inputs<const Eigen::Quaternion<T>>(
+      state, [&](std::size_t k) -> Eigen::Quaternion<T> { return ae[k].slerp(ts[k], be[k]); });
   state.SetItemsProcessed(state.iterations());
 }
 
@@ -146,14 +126,11 @@ void slerp_pow_hamilton(benchmark::State& state) {
   const auto as = random_unit_quaternions<T>();
   const auto bs = random_unit_quaternions<T>(kSeed + 7);
   const auto ts = random_parameters<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const std::size_t k = i++ & kInputMask;
+  cycle_inputs<const Quaternion<T>>(state, [&](std::size_t k) -> Quaternion<T> {
     const Quaternion<T>& a = as[k];
     const Quaternion<T> c = a.dot(bs[k]) < T(0) ? Quaternion<T>(-bs[k]) : bs[k];
-    const Quaternion<T> q = a * pow(a.conjugate() * c, ts[k]);
-    benchmark::DoNotOptimize(q);
-  }
+    return a * pow(a.conjugate() * c, ts[k]);
+  });
   state.SetItemsProcessed(state.iterations());
 }
 
@@ -162,12 +139,7 @@ void nlerp_hamilton(benchmark::State& state) {
   const auto as = random_unit_quaternions<T>();
   const auto bs = random_unit_quaternions<T>(kSeed + 7);
   const auto ts = random_parameters<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const std::size_t k = i++ & kInputMask;
-    const Quaternion<T> q = nlerp(as[k], bs[k], ts[k]);
-    benchmark::DoNotOptimize(q);
-  }
+  cycle_inputs<const Quaternion<T>>(state, [&](std::size_t k) -> Quaternion<T> { return nlerp(as[k], bs[k], ts[k]); });
   state.SetItemsProcessed(state.iterations());
 }
 
@@ -176,15 +148,13 @@ void nlerp_eigen(benchmark::State& state) {
   const auto ae = as_eigen(random_unit_quaternions<T>());
   const auto be = as_eigen(random_unit_quaternions<T>(kSeed + 7));
   const auto ts = random_parameters<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const std::size_t k = i++ & kInputMask;
+  cycle_inputs<Eigen::Quaternion<T>>(state, [&](std::size_t k) -> Eigen::Quaternion<T> {
     const T t = ts[k];
     const T tb = ae[k].dot(be[k]) < T(0) ? T(-t) : t;
     Eigen::Quaternion<T> q(ae[k].coeffs() * (T(1) - t) + be[k].coeffs() * tb);
     q.normalize();
-    benchmark::DoNotOptimize(q);
-  }
+    return q;
+  });
   state.SetItemsProcessed(state.iterations());
 }
 
@@ -193,22 +163,14 @@ void nlerp_eigen(benchmark::State& state) {
 template <class T>
 void exp_hamilton(benchmark::State& state) {
   const auto qs = random_quaternions<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Quaternion<T> q = exp(qs[i++ & kInputMask]);
-    benchmark::DoNotOptimize(q);
-  }
+  cycle_inputs<const Quaternion<T>>(state, [&](std::size_t k) -> Quaternion<T> { return exp(qs[k]); });
   state.SetItemsProcessed(state.iterations());
 }
 
 template <class T>
 void log_hamilton(benchmark::State& state) {
   const auto qs = random_quaternions<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Quaternion<T> q = log(qs[i++ & kInputMask]);
-    benchmark::DoNotOptimize(q);
-  }
+  cycle_inputs<const Quaternion<T>>(state, [&](std::size_t k) -> Quaternion<T> { return log(qs[k]); });
   state.SetItemsProcessed(state.iterations());
 }
 
@@ -216,12 +178,7 @@ template <class T>
 void pow_hamilton(benchmark::State& state) {
   const auto qs = random_unit_quaternions<T>();
   const auto ts = random_parameters<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const std::size_t k = i++ & kInputMask;
-    const Quaternion<T> q = pow(qs[k], ts[k]);
-    benchmark::DoNotOptimize(q);
-  }
+  cycle_inputs<const Quaternion<T>>(state, [&](std::size_t k) -> Quaternion<T> { return pow(qs[k], ts[k]); });
   state.SetItemsProcessed(state.iterations());
 }
 
@@ -230,8 +187,10 @@ void register_all(const std::string& scalar) {
   auto name = [&](const char* op, const char* impl) { return std::string(op) + "/" + scalar + "/" + impl; };
   benchmark::RegisterBenchmark(name("from_rotation_vector", "hamilton").c_str(), from_rotation_vector_hamilton<T>, 1.8);
   benchmark::RegisterBenchmark(name("from_rotation_vector", "eigen").c_str(), from_rotation_vector_eigen<T>, 1.8);
-  benchmark::RegisterBenchmark(name("from_rotation_vector_small", "hamilton").c_str(), from_rotation_vector_hamilton<T>, 1e-3);
-  benchmark::RegisterBenchmark(name("from_rotation_vector_small", "eigen").c_str(), from_rotation_vector_eigen<T>, 1e-3);
+  benchmark::RegisterBenchmark(name("from_rotation_vector_small", "hamilton").c_str(), from_rotation_vector_hamilton<T>,
+                               1e-3);
+  benchmark::RegisterBenchmark(name("from_rotation_vector_small", "eigen").c_str(), from_rotation_vector_eigen<T>,
+                               1e-3);
   benchmark::RegisterBenchmark(name("to_rotation_vector", "hamilton").c_str(), to_rotation_vector_hamilton<T>);
   benchmark::RegisterBenchmark(name("to_rotation_vector", "eigen").c_str(), to_rotation_vector_eigen<T>);
   benchmark::RegisterBenchmark(name("slerp", "hamilton").c_str(), slerp_hamilton<T>, false);

@@ -172,6 +172,29 @@ struct Data {
 
 using Kernel = std::function<void(int passes)>;  // one call = `passes` passes over kN inputs
 
+// One call of a kernel = `passes` passes over the kN inputs. Throughput: body(i) writes out[i]
+// for every input, then out escapes. Latency: step(x, i) updates x from the previous x and
+// input i (a dependency chain started at `start` on every call), and x escapes after each pass.
+template <class Out, class Body>
+Kernel throughput(std::vector<Out>& out, Body body) {
+  return [&out, body](int p) {
+    for (; p > 0; --p) {
+      for (std::size_t i = 0; i < kN; ++i) body(i);
+      escape(out);
+    }
+  };
+}
+template <class X, class Step>
+Kernel latency(X start, Step step) {
+  return [start, step](int p) {
+    X x = start;
+    for (; p > 0; --p) {
+      for (std::size_t i = 0; i < kN; ++i) step(x, i);
+      escape(x);
+    }
+  };
+}
+
 struct Case {
   std::string op, type, mode;
   Kernel hamilton, eigen, glm;
@@ -200,7 +223,7 @@ double quantile(std::vector<double> x, double p) {
 }
 
 struct Result {
-  double h, e, g;           // median ns/op
+  double h, e, g;            // median ns/op
   double r_med, r_q1, r_q3;  // paired ratio hamilton / best peer
   const char* best;
 };
@@ -221,8 +244,13 @@ Result measure(const Case& c, int reps, int passes) {
     (x[1] <= x[2] ? e_best : g_best) += 1;
     ratio.push_back(x[0] / best);
   }
-  return {quantile(t[0], 0.5), quantile(t[1], 0.5),  quantile(t[2], 0.5),  quantile(ratio, 0.5),
-          quantile(ratio, 0.25), quantile(ratio, 0.75), e_best >= g_best ? "eigen" : "glm"};
+  return {quantile(t[0], 0.5),
+          quantile(t[1], 0.5),
+          quantile(t[2], 0.5),
+          quantile(ratio, 0.5),
+          quantile(ratio, 0.25),
+          quantile(ratio, 0.75),
+          e_best >= g_best ? "eigen" : "glm"};
 }
 
 // ------------------------------------------------------------------------------------------
@@ -239,679 +267,275 @@ void add_cases(std::vector<Case>& cases, Data<T>& d, const char* type) {
   const auto LAT = "latency";
 
   // --- product ---
-  add("product", TP,
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_q[i] = d.a[i] * d.b[i];
-          escape(d.out_q);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_eq[i] = d.ea[i] * d.eb[i];
-          escape(d.out_eq);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_gq[i] = d.ga[i] * d.gb[i];
-          escape(d.out_gq);
-        }
-      });
-  add("product", LAT,
-      [&d](int p) {
-        Quaternion<T> q = d.a[0];
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) q = q * d.b[i];
-          escape(q);
-        }
-      },
-      [&d](int p) {
-        EQuat<T> q = d.ea[0];
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) q = q * d.eb[i];
-          escape(q);
-        }
-      },
-      [&d](int p) {
-        GQuat<T> q = d.ga[0];
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) q = q * d.gb[i];
-          escape(q);
-        }
-      });
+  add("product", TP, throughput(d.out_q, [&d](std::size_t i) { d.out_q[i] = d.a[i] * d.b[i]; }),
+      throughput(d.out_eq, [&d](std::size_t i) { d.out_eq[i] = d.ea[i] * d.eb[i]; }),
+      throughput(d.out_gq, [&d](std::size_t i) { d.out_gq[i] = d.ga[i] * d.gb[i]; }));
+  add("product", LAT, latency<Quaternion<T>>(d.a[0], [&d](Quaternion<T>& q, std::size_t i) { q = q * d.b[i]; }),
+      latency<EQuat<T>>(d.ea[0], [&d](EQuat<T>& q, std::size_t i) { q = q * d.eb[i]; }),
+      latency<GQuat<T>>(d.ga[0], [&d](GQuat<T>& q, std::size_t i) { q = q * d.gb[i]; }));
 
   // --- rotate ---
-  add("rotate", TP,
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_v[i] = hamilton::rotate(d.a[i], d.v[i]);
-          escape(d.out_v);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_v[i] = d.ea[i] * d.v[i];
-          escape(d.out_v);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_gv[i] = d.ga[i] * d.gv[i];
-          escape(d.out_gv);
-        }
-      });
-  add("rotate", LAT,
-      [&d](int p) {
-        EVec<T> v = d.v[0];
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) v = hamilton::rotate(d.a[i], v);
-          escape(v);
-        }
-      },
-      [&d](int p) {
-        EVec<T> v = d.v[0];
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) v = d.ea[i] * v;
-          escape(v);
-        }
-      },
-      [&d](int p) {
-        GVec<T> v = d.gv[0];
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) v = d.ga[i] * v;
-          escape(v);
-        }
-      });
+  add("rotate", TP, throughput(d.out_v, [&d](std::size_t i) { d.out_v[i] = hamilton::rotate(d.a[i], d.v[i]); }),
+      throughput(d.out_v, [&d](std::size_t i) { d.out_v[i] = d.ea[i] * d.v[i]; }),
+      throughput(d.out_gv, [&d](std::size_t i) { d.out_gv[i] = d.ga[i] * d.gv[i]; }));
+  add("rotate", LAT, latency<EVec<T>>(d.v[0], [&d](EVec<T>& v, std::size_t i) { v = hamilton::rotate(d.a[i], v); }),
+      latency<EVec<T>>(d.v[0], [&d](EVec<T>& v, std::size_t i) { v = d.ea[i] * v; }),
+      latency<GVec<T>>(d.gv[0], [&d](GVec<T>& v, std::size_t i) { v = d.ga[i] * v; }));
 
   // --- to_rotation_matrix ---
   add("to_rotation_matrix", TP,
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_R[i] = hamilton::to_rotation_matrix(d.a[i]);
-          escape(d.out_R);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_R[i] = d.ea[i].toRotationMatrix();
-          escape(d.out_R);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_gR[i] = glm::mat3_cast(d.ga[i]);
-          escape(d.out_gR);
-        }
-      });
+      throughput(d.out_R, [&d](std::size_t i) { d.out_R[i] = hamilton::to_rotation_matrix(d.a[i]); }),
+      throughput(d.out_R, [&d](std::size_t i) { d.out_R[i] = d.ea[i].toRotationMatrix(); }),
+      throughput(d.out_gR, [&d](std::size_t i) { d.out_gR[i] = glm::mat3_cast(d.ga[i]); }));
   add("to_rotation_matrix", LAT,
-      [&d, zero](int p) {
-        EMat<T> R = d.R[0];
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            Quaternion<T> q = d.a[i];
-            q.w() += R(2, 1) * zero;
-            R = hamilton::to_rotation_matrix(q);
-          }
-          escape(R);
-        }
-      },
-      [&d, zero](int p) {
-        EMat<T> R = d.R[0];
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            EQuat<T> q = d.ea[i];
-            q.w() += R(2, 1) * zero;
-            R = q.toRotationMatrix();
-          }
-          escape(R);
-        }
-      },
-      [&d, zero](int p) {
-        GMat<T> R = d.gR[0];
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            GQuat<T> q = d.ga[i];
-            q.w += R[1][2] * zero;
-            R = glm::mat3_cast(q);
-          }
-          escape(R);
-        }
-      });
+      latency<EMat<T>>(d.R[0],
+                       [&d, zero](EMat<T>& R, std::size_t i) {
+                         Quaternion<T> q = d.a[i];
+                         q.w() += R(2, 1) * zero;
+                         R = hamilton::to_rotation_matrix(q);
+                       }),
+      latency<EMat<T>>(d.R[0],
+                       [&d, zero](EMat<T>& R, std::size_t i) {
+                         EQuat<T> q = d.ea[i];
+                         q.w() += R(2, 1) * zero;
+                         R = q.toRotationMatrix();
+                       }),
+      latency<GMat<T>>(d.gR[0], [&d, zero](GMat<T>& R, std::size_t i) {
+        GQuat<T> q = d.ga[i];
+        q.w += R[1][2] * zero;
+        R = glm::mat3_cast(q);
+      }));
 
   // --- from_rotation_matrix ---
   add("from_rotation_matrix", TP,
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_q[i] = hamilton::from_rotation_matrix(d.R[i]);
-          escape(d.out_q);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_eq[i] = EQuat<T>(d.R[i]);
-          escape(d.out_eq);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_gq[i] = glm::quat_cast(d.gR[i]);
-          escape(d.out_gq);
-        }
-      });
+      throughput(d.out_q, [&d](std::size_t i) { d.out_q[i] = hamilton::from_rotation_matrix(d.R[i]); }),
+      throughput(d.out_eq, [&d](std::size_t i) { d.out_eq[i] = EQuat<T>(d.R[i]); }),
+      throughput(d.out_gq, [&d](std::size_t i) { d.out_gq[i] = glm::quat_cast(d.gR[i]); }));
   add("from_rotation_matrix", LAT,
-      [&d, zero](int p) {
-        Quaternion<T> q;
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            EMat<T> R = d.R[i];
-            R(0, 0) += q.x() * zero;
-            q = hamilton::from_rotation_matrix(R);
-          }
-          escape(q);
-        }
-      },
-      [&d, zero](int p) {
-        EQuat<T> q = EQuat<T>::Identity();
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            EMat<T> R = d.R[i];
-            R(0, 0) += q.x() * zero;
-            q = EQuat<T>(R);
-          }
-          escape(q);
-        }
-      },
-      [&d, zero](int p) {
-        GQuat<T> q(T(1), T(0), T(0), T(0));
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            GMat<T> R = d.gR[i];
-            R[0][0] += q.x * zero;
-            q = glm::quat_cast(R);
-          }
-          escape(q);
-        }
-      });
+      latency<Quaternion<T>>(Quaternion<T>(),
+                             [&d, zero](Quaternion<T>& q, std::size_t i) {
+                               EMat<T> R = d.R[i];
+                               R(0, 0) += q.x() * zero;
+                               q = hamilton::from_rotation_matrix(R);
+                             }),
+      latency<EQuat<T>>(EQuat<T>::Identity(),
+                        [&d, zero](EQuat<T>& q, std::size_t i) {
+                          EMat<T> R = d.R[i];
+                          R(0, 0) += q.x() * zero;
+                          q = EQuat<T>(R);
+                        }),
+      latency<GQuat<T>>(GQuat<T>(T(1), T(0), T(0), T(0)), [&d, zero](GQuat<T>& q, std::size_t i) {
+        GMat<T> R = d.gR[i];
+        R[0][0] += q.x * zero;
+        q = glm::quat_cast(R);
+      }));
 
   // --- exp: rotation vector → quaternion (|φ| uniform in [0, π)) ---
   add("from_rotation_vector", TP,
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_q[i] = hamilton::from_rotation_vector(d.phi[i]);
-          escape(d.out_q);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            const T n = d.phi[i].norm();
-            d.out_eq[i] = EQuat<T>(Eigen::AngleAxis<T>(n, d.phi[i] / n));
-          }
-          escape(d.out_eq);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            const T n = glm::length(d.gphi[i]);
-            d.out_gq[i] = glm::angleAxis(n, d.gphi[i] / n);
-          }
-          escape(d.out_gq);
-        }
-      });
+      throughput(d.out_q, [&d](std::size_t i) { d.out_q[i] = hamilton::from_rotation_vector(d.phi[i]); }),
+      throughput(d.out_eq,
+                 [&d](std::size_t i) {
+                   const T n = d.phi[i].norm();
+                   d.out_eq[i] = EQuat<T>(Eigen::AngleAxis<T>(n, d.phi[i] / n));
+                 }),
+      throughput(d.out_gq, [&d](std::size_t i) {
+        const T n = glm::length(d.gphi[i]);
+        d.out_gq[i] = glm::angleAxis(n, d.gphi[i] / n);
+      }));
   add("from_rotation_vector", LAT,
-      [&d, zero](int p) {
-        Quaternion<T> q;
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            EVec<T> phi = d.phi[i];
-            phi.x() += q.x() * zero;
-            q = hamilton::from_rotation_vector(phi);
-          }
-          escape(q);
-        }
-      },
-      [&d, zero](int p) {
-        EQuat<T> q = EQuat<T>::Identity();
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            EVec<T> phi = d.phi[i];
-            phi.x() += q.x() * zero;
-            const T n = phi.norm();
-            q = EQuat<T>(Eigen::AngleAxis<T>(n, phi / n));
-          }
-          escape(q);
-        }
-      },
-      [&d, zero](int p) {
-        GQuat<T> q(T(1), T(0), T(0), T(0));
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            GVec<T> phi = d.gphi[i];
-            phi.x += q.x * zero;
-            const T n = glm::length(phi);
-            q = glm::angleAxis(n, phi / n);
-          }
-          escape(q);
-        }
-      });
+      latency<Quaternion<T>>(Quaternion<T>(),
+                             [&d, zero](Quaternion<T>& q, std::size_t i) {
+                               EVec<T> phi = d.phi[i];
+                               phi.x() += q.x() * zero;
+                               q = hamilton::from_rotation_vector(phi);
+                             }),
+      latency<EQuat<T>>(EQuat<T>::Identity(),
+                        [&d, zero](EQuat<T>& q, std::size_t i) {
+                          EVec<T> phi = d.phi[i];
+                          phi.x() += q.x() * zero;
+                          const T n = phi.norm();
+                          q = EQuat<T>(Eigen::AngleAxis<T>(n, phi / n));
+                        }),
+      latency<GQuat<T>>(GQuat<T>(T(1), T(0), T(0), T(0)), [&d, zero](GQuat<T>& q, std::size_t i) {
+        GVec<T> phi = d.gphi[i];
+        phi.x += q.x * zero;
+        const T n = glm::length(phi);
+        q = glm::angleAxis(n, phi / n);
+      }));
 
   // --- log: quaternion → rotation vector ---
   add("to_rotation_vector", TP,
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_v[i] = hamilton::to_rotation_vector(d.a[i]);
-          escape(d.out_v);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            const Eigen::AngleAxis<T> aa(d.ea[i]);
-            d.out_v[i] = aa.angle() * aa.axis();
-          }
-          escape(d.out_v);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_gv[i] = glm::angle(d.ga[i]) * glm::axis(d.ga[i]);
-          escape(d.out_gv);
-        }
-      });
+      throughput(d.out_v, [&d](std::size_t i) { d.out_v[i] = hamilton::to_rotation_vector(d.a[i]); }),
+      throughput(d.out_v,
+                 [&d](std::size_t i) {
+                   const Eigen::AngleAxis<T> aa(d.ea[i]);
+                   d.out_v[i] = aa.angle() * aa.axis();
+                 }),
+      throughput(d.out_gv, [&d](std::size_t i) { d.out_gv[i] = glm::angle(d.ga[i]) * glm::axis(d.ga[i]); }));
   add("to_rotation_vector", LAT,
-      [&d, zero](int p) {
-        EVec<T> v = EVec<T>::Zero();
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            Quaternion<T> q = d.a[i];
-            q.w() += v.x() * zero;
-            v = hamilton::to_rotation_vector(q);
-          }
-          escape(v);
-        }
-      },
-      [&d, zero](int p) {
-        EVec<T> v = EVec<T>::Zero();
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            EQuat<T> q = d.ea[i];
-            q.w() += v.x() * zero;
-            const Eigen::AngleAxis<T> aa(q);
-            v = aa.angle() * aa.axis();
-          }
-          escape(v);
-        }
-      },
-      [&d, zero](int p) {
-        GVec<T> v(T(0));
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            GQuat<T> q = d.ga[i];
-            q.w += v.x * zero;
-            v = glm::angle(q) * glm::axis(q);
-          }
-          escape(v);
-        }
-      });
+      latency<EVec<T>>(EVec<T>::Zero(),
+                       [&d, zero](EVec<T>& v, std::size_t i) {
+                         Quaternion<T> q = d.a[i];
+                         q.w() += v.x() * zero;
+                         v = hamilton::to_rotation_vector(q);
+                       }),
+      latency<EVec<T>>(EVec<T>::Zero(),
+                       [&d, zero](EVec<T>& v, std::size_t i) {
+                         EQuat<T> q = d.ea[i];
+                         q.w() += v.x() * zero;
+                         const Eigen::AngleAxis<T> aa(q);
+                         v = aa.angle() * aa.axis();
+                       }),
+      latency<GVec<T>>(GVec<T>(T(0)), [&d, zero](GVec<T>& v, std::size_t i) {
+        GQuat<T> q = d.ga[i];
+        q.w += v.x * zero;
+        v = glm::angle(q) * glm::axis(q);
+      }));
 
   // --- slerp ---
-  add("slerp", TP,
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_q[i] = hamilton::slerp(d.a[i], d.b[i], d.t[i]);
-          escape(d.out_q);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_eq[i] = d.ea[i].slerp(d.t[i], d.eb[i]);
-          escape(d.out_eq);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_gq[i] = glm::slerp(d.ga[i], d.gb[i], d.t[i]);
-          escape(d.out_gq);
-        }
-      });
+  add("slerp", TP, throughput(d.out_q, [&d](std::size_t i) { d.out_q[i] = hamilton::slerp(d.a[i], d.b[i], d.t[i]); }),
+      throughput(d.out_eq, [&d](std::size_t i) { d.out_eq[i] = d.ea[i].slerp(d.t[i], d.eb[i]); }),
+      throughput(d.out_gq, [&d](std::size_t i) { d.out_gq[i] = glm::slerp(d.ga[i], d.gb[i], d.t[i]); }));
   add("slerp", LAT,
-      [&d](int p) {
-        Quaternion<T> q = d.a[0];
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) q = hamilton::slerp(q, d.b[i], d.t[i]);
-          escape(q);
-        }
-      },
-      [&d](int p) {
-        EQuat<T> q = d.ea[0];
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) q = q.slerp(d.t[i], d.eb[i]);
-          escape(q);
-        }
-      },
-      [&d](int p) {
-        GQuat<T> q = d.ga[0];
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) q = glm::slerp(q, d.gb[i], d.t[i]);
-          escape(q);
-        }
-      });
+      latency<Quaternion<T>>(d.a[0], [&d](Quaternion<T>& q, std::size_t i) { q = hamilton::slerp(q, d.b[i], d.t[i]); }),
+      latency<EQuat<T>>(d.ea[0], [&d](EQuat<T>& q, std::size_t i) { q = q.slerp(d.t[i], d.eb[i]); }),
+      latency<GQuat<T>>(d.ga[0], [&d](GQuat<T>& q, std::size_t i) { q = glm::slerp(q, d.gb[i], d.t[i]); }));
 
   // --- nlerp (Eigen and GLM have none for quaternions: the blend + normalisation idiom) ---
-  add("nlerp", TP,
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_q[i] = hamilton::nlerp(d.a[i], d.b[i], d.t[i]);
-          escape(d.out_q);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            const T t = d.t[i];
-            const T tb = d.ea[i].dot(d.eb[i]) < T(0) ? -t : t;
-            d.out_eq[i] = EQuat<T>(d.ea[i].coeffs() * (T(1) - t) + d.eb[i].coeffs() * tb).normalized();
-          }
-          escape(d.out_eq);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            const T t = d.t[i];
-            const T tb = glm::dot(d.ga[i], d.gb[i]) < T(0) ? -t : t;
-            d.out_gq[i] = glm::normalize(d.ga[i] * (T(1) - t) + d.gb[i] * tb);
-          }
-          escape(d.out_gq);
-        }
-      });
+  add("nlerp", TP, throughput(d.out_q, [&d](std::size_t i) { d.out_q[i] = hamilton::nlerp(d.a[i], d.b[i], d.t[i]); }),
+      throughput(d.out_eq,
+                 [&d](std::size_t i) {
+                   const T t = d.t[i];
+                   const T tb = d.ea[i].dot(d.eb[i]) < T(0) ? -t : t;
+                   d.out_eq[i] = EQuat<T>(d.ea[i].coeffs() * (T(1) - t) + d.eb[i].coeffs() * tb).normalized();
+                 }),
+      throughput(d.out_gq, [&d](std::size_t i) {
+        const T t = d.t[i];
+        const T tb = glm::dot(d.ga[i], d.gb[i]) < T(0) ? -t : t;
+        d.out_gq[i] = glm::normalize(d.ga[i] * (T(1) - t) + d.gb[i] * tb);
+      }));
   add("nlerp", LAT,
-      [&d](int p) {
-        Quaternion<T> q = d.a[0];
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) q = hamilton::nlerp(q, d.b[i], d.t[i]);
-          escape(q);
-        }
-      },
-      [&d](int p) {
-        EQuat<T> q = d.ea[0];
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            const T t = d.t[i];
-            const T tb = q.dot(d.eb[i]) < T(0) ? -t : t;
-            q = EQuat<T>(q.coeffs() * (T(1) - t) + d.eb[i].coeffs() * tb).normalized();
-          }
-          escape(q);
-        }
-      },
-      [&d](int p) {
-        GQuat<T> q = d.ga[0];
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            const T t = d.t[i];
-            const T tb = glm::dot(q, d.gb[i]) < T(0) ? -t : t;
-            q = glm::normalize(q * (T(1) - t) + d.gb[i] * tb);
-          }
-          escape(q);
-        }
-      });
+      latency<Quaternion<T>>(d.a[0], [&d](Quaternion<T>& q, std::size_t i) { q = hamilton::nlerp(q, d.b[i], d.t[i]); }),
+      latency<EQuat<T>>(d.ea[0],
+                        [&d](EQuat<T>& q, std::size_t i) {
+                          const T t = d.t[i];
+                          const T tb = q.dot(d.eb[i]) < T(0) ? -t : t;
+                          q = EQuat<T>(q.coeffs() * (T(1) - t) + d.eb[i].coeffs() * tb).normalized();
+                        }),
+      latency<GQuat<T>>(d.ga[0], [&d](GQuat<T>& q, std::size_t i) {
+        const T t = d.t[i];
+        const T tb = glm::dot(q, d.gb[i]) < T(0) ? -t : t;
+        q = glm::normalize(q * (T(1) - t) + d.gb[i] * tb);
+      }));
 
   // --- normalized, inverse, conjugate (general, non-unit inputs) ---
-  add("normalized", TP,
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_q[i] = d.raw[i].normalized();
-          escape(d.out_q);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_eq[i] = d.eraw[i].normalized();
-          escape(d.out_eq);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_gq[i] = glm::normalize(d.graw[i]);
-          escape(d.out_gq);
-        }
-      });
+  add("normalized", TP, throughput(d.out_q, [&d](std::size_t i) { d.out_q[i] = d.raw[i].normalized(); }),
+      throughput(d.out_eq, [&d](std::size_t i) { d.out_eq[i] = d.eraw[i].normalized(); }),
+      throughput(d.out_gq, [&d](std::size_t i) { d.out_gq[i] = glm::normalize(d.graw[i]); }));
   add("normalized", LAT,
-      [&d, zero](int p) {
-        Quaternion<T> q;
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            Quaternion<T> x = d.raw[i];
-            x.w() += q.x() * zero;
-            q = x.normalized();
-          }
-          escape(q);
-        }
-      },
-      [&d, zero](int p) {
-        EQuat<T> q = EQuat<T>::Identity();
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            EQuat<T> x = d.eraw[i];
-            x.w() += q.x() * zero;
-            q = x.normalized();
-          }
-          escape(q);
-        }
-      },
-      [&d, zero](int p) {
-        GQuat<T> q(T(1), T(0), T(0), T(0));
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            GQuat<T> x = d.graw[i];
-            x.w += q.x * zero;
-            q = glm::normalize(x);
-          }
-          escape(q);
-        }
-      });
-  add("inverse", TP,
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_q[i] = d.raw[i].inverse();
-          escape(d.out_q);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_eq[i] = d.eraw[i].inverse();
-          escape(d.out_eq);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_gq[i] = glm::inverse(d.graw[i]);
-          escape(d.out_gq);
-        }
-      });
+      latency<Quaternion<T>>(Quaternion<T>(),
+                             [&d, zero](Quaternion<T>& q, std::size_t i) {
+                               Quaternion<T> x = d.raw[i];
+                               x.w() += q.x() * zero;
+                               q = x.normalized();
+                             }),
+      latency<EQuat<T>>(EQuat<T>::Identity(),
+                        [&d, zero](EQuat<T>& q, std::size_t i) {
+                          EQuat<T> x = d.eraw[i];
+                          x.w() += q.x() * zero;
+                          q = x.normalized();
+                        }),
+      latency<GQuat<T>>(GQuat<T>(T(1), T(0), T(0), T(0)), [&d, zero](GQuat<T>& q, std::size_t i) {
+        GQuat<T> x = d.graw[i];
+        x.w += q.x * zero;
+        q = glm::normalize(x);
+      }));
+  add("inverse", TP, throughput(d.out_q, [&d](std::size_t i) { d.out_q[i] = d.raw[i].inverse(); }),
+      throughput(d.out_eq, [&d](std::size_t i) { d.out_eq[i] = d.eraw[i].inverse(); }),
+      throughput(d.out_gq, [&d](std::size_t i) { d.out_gq[i] = glm::inverse(d.graw[i]); }));
   add("inverse", LAT,
-      [&d, zero](int p) {
-        Quaternion<T> q;
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            Quaternion<T> x = d.raw[i];
-            x.w() += q.x() * zero;
-            q = x.inverse();
-          }
-          escape(q);
-        }
-      },
-      [&d, zero](int p) {
-        EQuat<T> q = EQuat<T>::Identity();
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            EQuat<T> x = d.eraw[i];
-            x.w() += q.x() * zero;
-            q = x.inverse();
-          }
-          escape(q);
-        }
-      },
-      [&d, zero](int p) {
-        GQuat<T> q(T(1), T(0), T(0), T(0));
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            GQuat<T> x = d.graw[i];
-            x.w += q.x * zero;
-            q = glm::inverse(x);
-          }
-          escape(q);
-        }
-      });
-  add("conjugate", TP,
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_q[i] = d.raw[i].conjugate();
-          escape(d.out_q);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_eq[i] = d.eraw[i].conjugate();
-          escape(d.out_eq);
-        }
-      },
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_gq[i] = glm::conjugate(d.graw[i]);
-          escape(d.out_gq);
-        }
-      });
+      latency<Quaternion<T>>(Quaternion<T>(),
+                             [&d, zero](Quaternion<T>& q, std::size_t i) {
+                               Quaternion<T> x = d.raw[i];
+                               x.w() += q.x() * zero;
+                               q = x.inverse();
+                             }),
+      latency<EQuat<T>>(EQuat<T>::Identity(),
+                        [&d, zero](EQuat<T>& q, std::size_t i) {
+                          EQuat<T> x = d.eraw[i];
+                          x.w() += q.x() * zero;
+                          q = x.inverse();
+                        }),
+      latency<GQuat<T>>(GQuat<T>(T(1), T(0), T(0), T(0)), [&d, zero](GQuat<T>& q, std::size_t i) {
+        GQuat<T> x = d.graw[i];
+        x.w += q.x * zero;
+        q = glm::inverse(x);
+      }));
+  add("conjugate", TP, throughput(d.out_q, [&d](std::size_t i) { d.out_q[i] = d.raw[i].conjugate(); }),
+      throughput(d.out_eq, [&d](std::size_t i) { d.out_eq[i] = d.eraw[i].conjugate(); }),
+      throughput(d.out_gq, [&d](std::size_t i) { d.out_gq[i] = glm::conjugate(d.graw[i]); }));
   add("conjugate", LAT,
-      [&d, zero](int p) {
-        Quaternion<T> q;
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            Quaternion<T> x = d.raw[i];
-            x.x() += q.x() * zero;
-            q = x.conjugate();
-          }
-          escape(q);
-        }
-      },
-      [&d, zero](int p) {
-        EQuat<T> q = EQuat<T>::Identity();
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            EQuat<T> x = d.eraw[i];
-            x.x() += q.x() * zero;
-            q = x.conjugate();
-          }
-          escape(q);
-        }
-      },
-      [&d, zero](int p) {
-        GQuat<T> q(T(1), T(0), T(0), T(0));
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) {
-            GQuat<T> x = d.graw[i];
-            x.x += q.x * zero;
-            q = glm::conjugate(x);
-          }
-          escape(q);
-        }
-      });
+      latency<Quaternion<T>>(Quaternion<T>(),
+                             [&d, zero](Quaternion<T>& q, std::size_t i) {
+                               Quaternion<T> x = d.raw[i];
+                               x.x() += q.x() * zero;
+                               q = x.conjugate();
+                             }),
+      latency<EQuat<T>>(EQuat<T>::Identity(),
+                        [&d, zero](EQuat<T>& q, std::size_t i) {
+                          EQuat<T> x = d.eraw[i];
+                          x.x() += q.x() * zero;
+                          q = x.conjugate();
+                        }),
+      latency<GQuat<T>>(GQuat<T>(T(1), T(0), T(0), T(0)), [&d, zero](GQuat<T>& q, std::size_t i) {
+        GQuat<T> x = d.graw[i];
+        x.x += q.x * zero;
+        q = glm::conjugate(x);
+      }));
 
   // --- the attitude update, φ = ω dt (gyro steps, |φ| ≈ 1.6e-4 rad) ---
-  const Kernel eigen_tp = [&d](int p) {
-    for (; p > 0; --p) {
-      for (std::size_t i = 0; i < kN; ++i) {
-        const EVec<T> phi = d.omega[i] * d.dt;
-        const T n = phi.norm();
-        d.out_eq[i] = (d.ea[i] * EQuat<T>(Eigen::AngleAxis<T>(n, phi / n))).normalized();
-      }
-      escape(d.out_eq);
-    }
-  };
-  const Kernel glm_tp = [&d](int p) {
-    for (; p > 0; --p) {
-      for (std::size_t i = 0; i < kN; ++i) {
-        const GVec<T> phi = d.gomega[i] * d.dt;
-        const T n = glm::length(phi);
-        d.out_gq[i] = glm::normalize(d.ga[i] * glm::angleAxis(n, phi / n));
-      }
-      escape(d.out_gq);
-    }
-  };
-  const Kernel eigen_lat = [&d](int p) {
-    EQuat<T> q = d.ea[0];
-    for (; p > 0; --p) {
-      for (std::size_t i = 0; i < kN; ++i) {
-        const EVec<T> phi = d.omega[i] * d.dt;
-        const T n = phi.norm();
-        q = (q * EQuat<T>(Eigen::AngleAxis<T>(n, phi / n))).normalized();
-      }
-      escape(q);
-    }
-  };
-  const Kernel glm_lat = [&d](int p) {
-    GQuat<T> q = d.ga[0];
-    for (; p > 0; --p) {
-      for (std::size_t i = 0; i < kN; ++i) {
-        const GVec<T> phi = d.gomega[i] * d.dt;
-        const T n = glm::length(phi);
-        q = glm::normalize(q * glm::angleAxis(n, phi / n));
-      }
-      escape(q);
-    }
-  };
+  const Kernel eigen_tp = throughput(d.out_eq, [&d](std::size_t i) {
+    const EVec<T> phi = d.omega[i] * d.dt;
+    const T n = phi.norm();
+    d.out_eq[i] = (d.ea[i] * EQuat<T>(Eigen::AngleAxis<T>(n, phi / n))).normalized();
+  });
+  const Kernel glm_tp = throughput(d.out_gq, [&d](std::size_t i) {
+    const GVec<T> phi = d.gomega[i] * d.dt;
+    const T n = glm::length(phi);
+    d.out_gq[i] = glm::normalize(d.ga[i] * glm::angleAxis(n, phi / n));
+  });
+  const Kernel eigen_lat = latency<EQuat<T>>(d.ea[0], [&d](EQuat<T>& q, std::size_t i) {
+    const EVec<T> phi = d.omega[i] * d.dt;
+    const T n = phi.norm();
+    q = (q * EQuat<T>(Eigen::AngleAxis<T>(n, phi / n))).normalized();
+  });
+  const Kernel glm_lat = latency<GQuat<T>>(d.ga[0], [&d](GQuat<T>& q, std::size_t i) {
+    const GVec<T> phi = d.gomega[i] * d.dt;
+    const T n = glm::length(phi);
+    q = glm::normalize(q * glm::angleAxis(n, phi / n));
+  });
   add("attitude update_rate", TP,
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.loops[i].update_rate(d.omega[i], d.dt);
-          escape(d.loops);
-        }
-      },
-      eigen_tp, glm_tp);
+      throughput(d.loops, [&d](std::size_t i) { d.loops[i].update_rate(d.omega[i], d.dt); }), eigen_tp, glm_tp);
   add("attitude update_rate", LAT,
-      [&d](int p) {
-        hamilton::AttitudeLoop<T> loop(d.a[0]);
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) loop.update_rate(d.omega[i], d.dt);
-          escape(loop);
-        }
-      },
+      latency<hamilton::AttitudeLoop<T>>(
+          hamilton::AttitudeLoop<T>(d.a[0]),
+          [&d](hamilton::AttitudeLoop<T>& loop, std::size_t i) { loop.update_rate(d.omega[i], d.dt); }),
       eigen_lat, glm_lat);
   add("attitude integrate_exponential", TP,
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_q[i] = hamilton::integrate_exponential(d.a[i], d.omega[i], d.dt);
-          escape(d.out_q);
-        }
-      },
+      throughput(d.out_q,
+                 [&d](std::size_t i) { d.out_q[i] = hamilton::integrate_exponential(d.a[i], d.omega[i], d.dt); }),
       eigen_tp, glm_tp);
   add("attitude integrate_exponential", LAT,
-      [&d](int p) {
-        Quaternion<T> q = d.a[0];
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) q = hamilton::integrate_exponential(q, d.omega[i], d.dt);
-          escape(q);
-        }
-      },
+      latency<Quaternion<T>>(
+          d.a[0], [&d](Quaternion<T>& q, std::size_t i) { q = hamilton::integrate_exponential(q, d.omega[i], d.dt); }),
       eigen_lat, glm_lat);
   add("attitude integrate_first_order", TP,
-      [&d](int p) {
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) d.out_q[i] = hamilton::integrate_first_order(d.a[i], d.omega[i], d.dt);
-          escape(d.out_q);
-        }
-      },
+      throughput(d.out_q,
+                 [&d](std::size_t i) { d.out_q[i] = hamilton::integrate_first_order(d.a[i], d.omega[i], d.dt); }),
       eigen_tp, glm_tp);
   add("attitude integrate_first_order", LAT,
-      [&d](int p) {
-        Quaternion<T> q = d.a[0];
-        for (; p > 0; --p) {
-          for (std::size_t i = 0; i < kN; ++i) q = hamilton::integrate_first_order(q, d.omega[i], d.dt);
-          escape(q);
-        }
-      },
+      latency<Quaternion<T>>(
+          d.a[0], [&d](Quaternion<T>& q, std::size_t i) { q = hamilton::integrate_first_order(q, d.omega[i], d.dt); }),
       eigen_lat, glm_lat);
 }
 
@@ -966,11 +590,12 @@ int main(int argc, char** argv) {
   add_cases(cases, dd, "double");
 
   print_flags();
-  std::printf("%d repetitions x %d passes x %zu inputs; ns/op are medians; ratio = hamilton / best peer, paired per "
-              "repetition: median [q1, q3]\n\n",
-              reps, passes, kN);
-  std::printf("%-32s %-6s %-10s %10s %10s %10s %8s %17s %5s\n", "operation", "type", "mode", "hamilton", "eigen",
-              "glm", "ratio", "IQR", "best");
+  std::printf(
+      "%d repetitions x %d passes x %zu inputs; ns/op are medians; ratio = hamilton / best peer, paired per "
+      "repetition: median [q1, q3]\n\n",
+      reps, passes, kN);
+  std::printf("%-32s %-6s %-10s %10s %10s %10s %8s %17s %5s\n", "operation", "type", "mode", "hamilton", "eigen", "glm",
+              "ratio", "IQR", "best");
   double product_latency[2] = {0, 0}, update_latency[2] = {0, 0};
   int worst_count = 0;
   for (const Case& c : cases) {
@@ -988,8 +613,8 @@ int main(int argc, char** argv) {
   std::printf("\ncells slower than the best peer beyond the IQR (q1 > 1): %d\n", worst_count);
   for (int k = 0; k < 2; ++k) {
     if (product_latency[k] > 0 && update_latency[k] > 0)
-      std::printf("AttitudeLoop::update_rate latency / hamilton product latency (%s): %.2f\n", k == 0 ? "float" : "double",
-                  update_latency[k] / product_latency[k]);
+      std::printf("AttitudeLoop::update_rate latency / hamilton product latency (%s): %.2f\n",
+                  k == 0 ? "float" : "double", update_latency[k] / product_latency[k]);
   }
   return 0;
 }

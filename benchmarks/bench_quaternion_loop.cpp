@@ -8,9 +8,9 @@
 // as in a real loop: each iteration ends with ClobberMemory() and the final state goes through
 // DoNotOptimize() after the loop; every iteration feeds the next, so none can be dropped.
 // (Forcing the state through memory every iteration with DoNotOptimize adds a store-to-load
-// round trip to the chain, 5-12 ns here, which measures the benchmark rather than the step.) Inputs are cycled from 1024
-// pre-generated random samples: body rates with components in ±10 rad/s at dt = 1e-4 s (the
-// step angles of a 10 kHz loop), and gyro increments with components in ±1e-3 rad.
+// round trip to the chain, 5-12 ns here, which measures the benchmark rather than the step.) Inputs are cycled from
+// 1024 pre-generated random samples: body rates with components in ±10 rad/s at dt = 1e-4 s (the step angles of a 10
+// kHz loop), and gyro increments with components in ±1e-3 rad.
 //
 //   first_order      integrate_first_order + normalized()   |  q.coeffs() += ½ dt (q ⊗ ω).coeffs(); q.normalize()
 //   exponential      integrate_exponential (no normalisation)|  q * Quaternion(AngleAxis(|ω|dt, ω/|ω|))
@@ -67,11 +67,8 @@ void first_order_hamilton(benchmark::State& state) {
   const auto& w = rates<T>();
   const T dt = step_dt<T>();
   Quaternion<T> q = start_attitude<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    q = hamilton::integrate_first_order(q, w[i++ & hb::kInputMask], dt).normalized();
-    benchmark::ClobberMemory();
-  }
+  hb::carry_through(state, w,
+                    [&](const Vector3<T>& in) { q = hamilton::integrate_first_order(q, in, dt).normalized(); });
   benchmark::DoNotOptimize(q);
 }
 
@@ -80,13 +77,10 @@ void first_order_eigen(benchmark::State& state) {
   const auto& w = rates<T>();
   const T dt = step_dt<T>();
   Eigen::Quaternion<T> q = hamilton::to_eigen(start_attitude<T>());
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Vector3<T>& v = w[i++ & hb::kInputMask];
+  hb::carry_through(state, w, [&](const Vector3<T>& v) {
     q.coeffs() += (T(0.5) * dt) * (q * Eigen::Quaternion<T>(T(0), v.x(), v.y(), v.z())).coeffs();
     q.normalize();
-    benchmark::ClobberMemory();
-  }
+  });
   benchmark::DoNotOptimize(q);
 }
 
@@ -97,11 +91,7 @@ void exponential_hamilton(benchmark::State& state) {
   const auto& w = rates<T>();
   const T dt = step_dt<T>();
   Quaternion<T> q = start_attitude<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    q = hamilton::integrate_exponential(q, w[i++ & hb::kInputMask], dt);
-    benchmark::ClobberMemory();
-  }
+  hb::carry_through(state, w, [&](const Vector3<T>& in) { q = hamilton::integrate_exponential(q, in, dt); });
   benchmark::DoNotOptimize(q);
 }
 
@@ -110,12 +100,9 @@ void exponential_eigen(benchmark::State& state) {
   const auto& w = rates<T>();
   const T dt = step_dt<T>();
   Eigen::Quaternion<T> q = hamilton::to_eigen(start_attitude<T>());
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Vector3<T>& v = w[i++ & hb::kInputMask];
+  hb::carry_through(state, w, [&](const Vector3<T>& v) {
     q = q * Eigen::Quaternion<T>(Eigen::AngleAxis<T>(v.norm() * dt, v / v.norm()));
-    benchmark::ClobberMemory();
-  }
+  });
   benchmark::DoNotOptimize(q);
 }
 
@@ -124,11 +111,7 @@ void exponential_nav_hamilton(benchmark::State& state) {
   const auto& w = rates<T>();
   const T dt = step_dt<T>();
   Quaternion<T> q = start_attitude<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    q = hamilton::integrate_exponential_nav(q, w[i++ & hb::kInputMask], dt);
-    benchmark::ClobberMemory();
-  }
+  hb::carry_through(state, w, [&](const Vector3<T>& in) { q = hamilton::integrate_exponential_nav(q, in, dt); });
   benchmark::DoNotOptimize(q);
 }
 
@@ -137,12 +120,9 @@ void exponential_nav_eigen(benchmark::State& state) {
   const auto& w = rates<T>();
   const T dt = step_dt<T>();
   Eigen::Quaternion<T> q = hamilton::to_eigen(start_attitude<T>());
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Vector3<T>& v = w[i++ & hb::kInputMask];
+  hb::carry_through(state, w, [&](const Vector3<T>& v) {
     q = Eigen::Quaternion<T>(Eigen::AngleAxis<T>(v.norm() * dt, v / v.norm())) * q;
-    benchmark::ClobberMemory();
-  }
+  });
   benchmark::DoNotOptimize(q);
 }
 
@@ -153,11 +133,7 @@ void update_rate_hamilton(benchmark::State& state) {
   const auto& w = rates<T>();
   const T dt = step_dt<T>();
   hamilton::AttitudeLoop<T> loop(start_attitude<T>());
-  std::size_t i = 0;
-  for (auto _ : state) {
-    loop.update_rate(w[i++ & hb::kInputMask], dt);
-    benchmark::ClobberMemory();
-  }
+  hb::carry_through(state, w, [&](const Vector3<T>& in) { loop.update_rate(in, dt); });
   benchmark::DoNotOptimize(loop);
 }
 
@@ -166,12 +142,9 @@ void update_rate_eigen(benchmark::State& state) {
   const auto& w = rates<T>();
   const T dt = step_dt<T>();
   Eigen::Quaternion<T> q = hamilton::to_eigen(start_attitude<T>());
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Vector3<T>& v = w[i++ & hb::kInputMask];
+  hb::carry_through(state, w, [&](const Vector3<T>& v) {
     q = (q * Eigen::Quaternion<T>(Eigen::AngleAxis<T>(v.norm() * dt, v / v.norm()))).normalized();
-    benchmark::ClobberMemory();
-  }
+  });
   benchmark::DoNotOptimize(q);
 }
 
@@ -181,11 +154,7 @@ template <class T>
 void coning_one_plus_previous_hamilton(benchmark::State& state) {
   const auto& d = increments<T>();
   hamilton::AttitudeLoop<T> loop(start_attitude<T>());
-  std::size_t i = 0;
-  for (auto _ : state) {
-    loop.update_increment(d[i++ & hb::kInputMask]);
-    benchmark::ClobberMemory();
-  }
+  hb::carry_through(state, d, [&](const Vector3<T>& in) { loop.update_increment(in); });
   benchmark::DoNotOptimize(loop);
 }
 
@@ -194,14 +163,11 @@ void coning_one_plus_previous_eigen(benchmark::State& state) {
   const auto& d = increments<T>();
   Eigen::Quaternion<T> q = hamilton::to_eigen(start_attitude<T>());
   Vector3<T> previous = Vector3<T>::Zero();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Vector3<T>& current = d[i++ & hb::kInputMask];
+  hb::carry_through(state, d, [&](const Vector3<T>& current) {
     const Vector3<T> phi = current + previous.cross(current) / T(12);
     previous = current;
     q = (q * Eigen::Quaternion<T>(Eigen::AngleAxis<T>(phi.norm(), phi / phi.norm()))).normalized();
-    benchmark::ClobberMemory();
-  }
+  });
   benchmark::DoNotOptimize(q);
   benchmark::DoNotOptimize(previous);
 }

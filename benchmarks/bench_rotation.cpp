@@ -27,7 +27,6 @@
 namespace {
 
 using hamilton::Quaternion;
-using hamilton::bench::kInputMask;
 using hamilton::bench::kInputs;
 template <class T>
 using Vec3 = Eigen::Matrix<T, 3, 1>;
@@ -83,58 +82,36 @@ template <class T>
 void rotate_hamilton(benchmark::State& state) {
   const auto qs = hamilton::bench::random_unit_quaternions<T>();
   const auto vs = hamilton::bench::random_vectors<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    Vec3<T> r = hamilton::rotate(qs[i & kInputMask], vs[i & kInputMask]);
-    benchmark::DoNotOptimize(r);
-    ++i;
-  }
+  hamilton::bench::cycle_inputs<Vec3<T>>(state,
+                                         [&](std::size_t at) -> Vec3<T> { return hamilton::rotate(qs[at], vs[at]); });
 }
 template <class T>
 void rotate_eigen(benchmark::State& state) {
   const auto qs = eigen_copies(hamilton::bench::random_unit_quaternions<T>());
   const auto vs = hamilton::bench::random_vectors<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    Vec3<T> r = qs[i & kInputMask] * vs[i & kInputMask];
-    benchmark::DoNotOptimize(r);
-    ++i;
-  }
+  hamilton::bench::cycle_inputs<Vec3<T>>(state, [&](std::size_t at) -> Vec3<T> { return qs[at] * vs[at]; });
 }
 // hamilton's rotate against what many users write instead: build the matrix, multiply.
 template <class T>
 void rotate_eigen_matrix(benchmark::State& state) {
   const auto qs = eigen_copies(hamilton::bench::random_unit_quaternions<T>());
   const auto vs = hamilton::bench::random_vectors<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    Vec3<T> r = qs[i & kInputMask].toRotationMatrix() * vs[i & kInputMask];
-    benchmark::DoNotOptimize(r);
-    ++i;
-  }
+  hamilton::bench::cycle_inputs<Vec3<T>>(state,
+                                         [&](std::size_t at) -> Vec3<T> { return qs[at].toRotationMatrix() * vs[at]; });
 }
 
 template <class T>
 void rotate_inverse_hamilton(benchmark::State& state) {
   const auto qs = hamilton::bench::random_unit_quaternions<T>();
   const auto vs = hamilton::bench::random_vectors<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    Vec3<T> r = hamilton::rotate_inverse(qs[i & kInputMask], vs[i & kInputMask]);
-    benchmark::DoNotOptimize(r);
-    ++i;
-  }
+  hamilton::bench::cycle_inputs<Vec3<T>>(
+      state, [&](std::size_t at) -> Vec3<T> { return hamilton::rotate_inverse(qs[at], vs[at]); });
 }
 template <class T>
 void rotate_inverse_eigen(benchmark::State& state) {
   const auto qs = eigen_copies(hamilton::bench::random_unit_quaternions<T>());
   const auto vs = hamilton::bench::random_vectors<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    Vec3<T> r = qs[i & kInputMask].conjugate() * vs[i & kInputMask];
-    benchmark::DoNotOptimize(r);
-    ++i;
-  }
+  hamilton::bench::cycle_inputs<Vec3<T>>(state, [&](std::size_t at) -> Vec3<T> { return qs[at].conjugate() * vs[at]; });
 }
 
 // --- rotate many points -------------------------------------------------------------------
@@ -156,13 +133,7 @@ void points_hamilton(benchmark::State& state) {
   const auto qs = hamilton::bench::random_unit_quaternions<T>();
   const auto p = random_points<T>(kManyPoints);
   Eigen::Matrix<T, 3, Eigen::Dynamic> out(3, kManyPoints);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    hamilton::rotate_points_into(qs[i & kInputMask], p, out);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-    ++i;
-  }
+  hamilton::bench::cycle_inputs_into(state, out, [&](std::size_t at) { hamilton::rotate_points_into(qs[at], p, out); });
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kManyPoints);
 }
 template <class T>
@@ -170,13 +141,8 @@ void points_eigen(benchmark::State& state) {
   const auto qs = eigen_copies(hamilton::bench::random_unit_quaternions<T>());
   const auto p = random_points<T>(kManyPoints);
   Eigen::Matrix<T, 3, Eigen::Dynamic> out(3, kManyPoints);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    out.noalias() = qs[i & kInputMask].toRotationMatrix() * p;
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-    ++i;
-  }
+  hamilton::bench::cycle_inputs_into(state, out,
+                                     [&](std::size_t at) { out.noalias() = qs[at].toRotationMatrix() * p; });
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kManyPoints);
 }
 
@@ -189,14 +155,10 @@ void break_even_rotate_loop(benchmark::State& state) {
   const Eigen::Index n = state.range(0);
   const auto p = random_points<T>(n);
   Eigen::Matrix<T, 3, Eigen::Dynamic> out(3, n);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Quaternion<T>& q = qs[i & kInputMask];
+  hamilton::bench::cycle_inputs_into(state, out, [&](std::size_t at) {
+    const Quaternion<T>& q = qs[at];
     for (Eigen::Index k = 0; k < n; ++k) out.col(k) = hamilton::rotate(q, p.col(k));
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-    ++i;
-  }
+  });
 }
 template <class T>
 void break_even_matrix_path(benchmark::State& state) {
@@ -204,14 +166,10 @@ void break_even_matrix_path(benchmark::State& state) {
   const Eigen::Index n = state.range(0);
   const auto p = random_points<T>(n);
   Eigen::Matrix<T, 3, Eigen::Dynamic> out(3, n);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Mat3<T> r = hamilton::to_rotation_matrix(qs[i & kInputMask]);
+  hamilton::bench::cycle_inputs_into(state, out, [&](std::size_t at) {
+    const Mat3<T> r = hamilton::to_rotation_matrix(qs[at]);
     for (Eigen::Index k = 0; k < n; ++k) out.col(k).noalias() = r * p.col(k);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-    ++i;
-  }
+  });
 }
 template <class T>
 void break_even_rotate_points(benchmark::State& state) {
@@ -219,13 +177,7 @@ void break_even_rotate_points(benchmark::State& state) {
   const Eigen::Index n = state.range(0);
   const auto p = random_points<T>(n);
   Eigen::Matrix<T, 3, Eigen::Dynamic> out(3, n);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    hamilton::rotate_points_into(qs[i & kInputMask], p, out);
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-    ++i;
-  }
+  hamilton::bench::cycle_inputs_into(state, out, [&](std::size_t at) { hamilton::rotate_points_into(qs[at], p, out); });
 }
 
 // --- matrices -------------------------------------------------------------------------------
@@ -233,68 +185,44 @@ void break_even_rotate_points(benchmark::State& state) {
 template <class T>
 void to_matrix_hamilton(benchmark::State& state) {
   const auto qs = hamilton::bench::random_unit_quaternions<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    Mat3<T> r = hamilton::to_rotation_matrix(qs[i & kInputMask]);
-    benchmark::DoNotOptimize(r);
-    ++i;
-  }
+  hamilton::bench::cycle_inputs<Mat3<T>>(
+      state, [&](std::size_t at) -> Mat3<T> { return hamilton::to_rotation_matrix(qs[at]); });
 }
 template <class T>
 void to_matrix_eigen(benchmark::State& state) {
   const auto qs = eigen_copies(hamilton::bench::random_unit_quaternions<T>());
-  std::size_t i = 0;
-  for (auto _ : state) {
-    Mat3<T> r = qs[i & kInputMask].toRotationMatrix();
-    benchmark::DoNotOptimize(r);
-    ++i;
-  }
+  hamilton::bench::cycle_inputs<Mat3<T>>(state, [&](std::size_t at) -> Mat3<T> { return qs[at].toRotationMatrix(); });
 }
 
 template <class T>
 void from_matrix_hamilton(benchmark::State& state) {
   const auto ms = rotation_matrices<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    Quaternion<T> q = hamilton::from_rotation_matrix(ms[i & kInputMask]);
-    benchmark::DoNotOptimize(q);
-    ++i;
-  }
+  hamilton::bench::cycle_inputs<Quaternion<T>>(
+      state, [&](std::size_t at) -> Quaternion<T> { return hamilton::from_rotation_matrix(ms[at]); });
 }
 template <class T>
 void from_matrix_eigen(benchmark::State& state) {
   const auto ms = rotation_matrices<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    Eigen::Quaternion<T> q(ms[i & kInputMask]);
-    benchmark::DoNotOptimize(q);
-    ++i;
-  }
+  hamilton::bench::cycle_inputs<Eigen::Quaternion<T>>(
+      state, [&](std::size_t at) -> Eigen::Quaternion<T> { return Eigen::Quaternion<T>(ms[at]); });
 }
 
 // The Eigen a user would write for a drifted matrix: SVD, U Vᵀ (det fixed), then the quaternion.
 template <class T>
 void nearest_hamilton(benchmark::State& state) {
   const auto ms = drifted_matrices<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    Quaternion<T> q = hamilton::nearest_rotation_quaternion(ms[i & kInputMask]);
-    benchmark::DoNotOptimize(q);
-    ++i;
-  }
+  hamilton::bench::cycle_inputs<Quaternion<T>>(
+      state, [&](std::size_t at) -> Quaternion<T> { return hamilton::nearest_rotation_quaternion(ms[at]); });
 }
 template <class T>
 void nearest_eigen(benchmark::State& state) {
   const auto ms = drifted_matrices<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    const Eigen::JacobiSVD<Mat3<T>> svd(ms[i & kInputMask], Eigen::ComputeFullU | Eigen::ComputeFullV);
+  hamilton::bench::cycle_inputs<Eigen::Quaternion<T>>(state, [&](std::size_t at) -> Eigen::Quaternion<T> {
+    const Eigen::JacobiSVD<Mat3<T>> svd(ms[at], Eigen::ComputeFullU | Eigen::ComputeFullV);
     Mat3<T> d = Mat3<T>::Identity();
     d(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < T(0) ? T(-1) : T(1);
-    Eigen::Quaternion<T> q(Mat3<T>(svd.matrixU() * d * svd.matrixV().transpose()));
-    benchmark::DoNotOptimize(q);
-    ++i;
-  }
+    return Eigen::Quaternion<T>(Mat3<T>(svd.matrixU() * d * svd.matrixV().transpose()));
+  });
 }
 
 // --- axis–angle -----------------------------------------------------------------------------
@@ -303,44 +231,29 @@ template <class T>
 void from_axis_angle_hamilton(benchmark::State& state) {
   const auto axes = random_unit_vectors<T>();
   const auto angles = random_angles<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    Quaternion<T> q = hamilton::from_axis_angle(axes[i & kInputMask], angles[i & kInputMask]);
-    benchmark::DoNotOptimize(q);
-    ++i;
-  }
+  hamilton::bench::cycle_inputs<Quaternion<T>>(
+      state, [&](std::size_t at) -> Quaternion<T> { return hamilton::from_axis_angle(axes[at], angles[at]); });
 }
 template <class T>
 void from_axis_angle_eigen(benchmark::State& state) {
   const auto axes = random_unit_vectors<T>();
   const auto angles = random_angles<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    Eigen::Quaternion<T> q(Eigen::AngleAxis<T>(angles[i & kInputMask], axes[i & kInputMask]));
-    benchmark::DoNotOptimize(q);
-    ++i;
-  }
+  hamilton::bench::cycle_inputs<Eigen::Quaternion<T>>(state, [&](std::size_t at) -> Eigen::Quaternion<T> {
+    return Eigen::Quaternion<T>(Eigen::AngleAxis<T>(angles[at], axes[at]));
+  });
 }
 
 template <class T>
 void to_axis_angle_hamilton(benchmark::State& state) {
   const auto qs = hamilton::bench::random_unit_quaternions<T>();
-  std::size_t i = 0;
-  for (auto _ : state) {
-    hamilton::AxisAngle<T> aa = hamilton::to_axis_angle(qs[i & kInputMask]);
-    benchmark::DoNotOptimize(aa);
-    ++i;
-  }
+  hamilton::bench::cycle_inputs<hamilton::AxisAngle<T>>(
+      state, [&](std::size_t at) -> hamilton::AxisAngle<T> { return hamilton::to_axis_angle(qs[at]); });
 }
 template <class T>
 void to_axis_angle_eigen(benchmark::State& state) {
   const auto qs = eigen_copies(hamilton::bench::random_unit_quaternions<T>());
-  std::size_t i = 0;
-  for (auto _ : state) {
-    Eigen::AngleAxis<T> aa(qs[i & kInputMask]);
-    benchmark::DoNotOptimize(aa);
-    ++i;
-  }
+  hamilton::bench::cycle_inputs<Eigen::AngleAxis<T>>(
+      state, [&](std::size_t at) -> Eigen::AngleAxis<T> { return Eigen::AngleAxis<T>(qs[at]); });
 }
 
 // --- two vectors, distance ------------------------------------------------------------------
@@ -349,46 +262,30 @@ template <class T>
 void two_vectors_hamilton(benchmark::State& state) {
   const auto a = hamilton::bench::random_vectors<T>(1.0, hamilton::bench::kSeed + 11);
   const auto b = hamilton::bench::random_vectors<T>(1.0, hamilton::bench::kSeed + 12);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    Quaternion<T> q = hamilton::from_two_vectors(a[i & kInputMask], b[i & kInputMask]);
-    benchmark::DoNotOptimize(q);
-    ++i;
-  }
+  hamilton::bench::cycle_inputs<Quaternion<T>>(
+      state, [&](std::size_t at) -> Quaternion<T> { return hamilton::from_two_vectors(a[at], b[at]); });
 }
 template <class T>
 void two_vectors_eigen(benchmark::State& state) {
   const auto a = hamilton::bench::random_vectors<T>(1.0, hamilton::bench::kSeed + 11);
   const auto b = hamilton::bench::random_vectors<T>(1.0, hamilton::bench::kSeed + 12);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    Eigen::Quaternion<T> q = Eigen::Quaternion<T>::FromTwoVectors(a[i & kInputMask], b[i & kInputMask]);
-    benchmark::DoNotOptimize(q);
-    ++i;
-  }
+  hamilton::bench::cycle_inputs<Eigen::Quaternion<T>>(state, [&](std::size_t at) -> Eigen::Quaternion<T> {
+    return Eigen::Quaternion<T>::FromTwoVectors(a[at], b[at]);
+  });
 }
 
 template <class T>
 void distance_hamilton(benchmark::State& state) {
   const auto p = hamilton::bench::random_unit_quaternions<T>();
   const auto q = hamilton::bench::random_unit_quaternions<T>(hamilton::bench::kSeed + 9);
-  std::size_t i = 0;
-  for (auto _ : state) {
-    T d = hamilton::angular_distance(p[i & kInputMask], q[i & kInputMask]);
-    benchmark::DoNotOptimize(d);
-    ++i;
-  }
+  hamilton::bench::cycle_inputs<T>(state,
+                                   [&](std::size_t at) -> T { return hamilton::angular_distance(p[at], q[at]); });
 }
 template <class T>
 void distance_eigen(benchmark::State& state) {
   const auto p = eigen_copies(hamilton::bench::random_unit_quaternions<T>());
   const auto q = eigen_copies(hamilton::bench::random_unit_quaternions<T>(hamilton::bench::kSeed + 9));
-  std::size_t i = 0;
-  for (auto _ : state) {
-    T d = p[i & kInputMask].angularDistance(q[i & kInputMask]);
-    benchmark::DoNotOptimize(d);
-    ++i;
-  }
+  hamilton::bench::cycle_inputs<T>(state, [&](std::size_t at) -> T { return p[at].angularDistance(q[at]); });
 }
 
 template <class T>

@@ -61,9 +61,45 @@ std::vector<Eigen::Matrix<T, 3, 1>> random_vectors(double scale = 1.0, unsigned 
   return out;
 }
 
+/// The loop of a per-input benchmark: r = op(i & kInputMask) on the i-th iteration, r kept
+/// alive by DoNotOptimize (R: the type the result is stored as, so that Eigen evaluates it).
+template <class R, class Op>
+void cycle_inputs(benchmark::State& state, Op op) {
+  std::size_t i = 0;
+  for (auto _ : state) {
+    R r = op(i & kInputMask);
+    benchmark::DoNotOptimize(r);
+    ++i;
+  }
+}
+
+/// The loop of a benchmark that writes `out` in place: op(i & kInputMask) on the i-th iteration,
+/// then out's data escapes and memory is clobbered.
+template <class Out, class Op>
+void cycle_inputs_into(benchmark::State& state, Out& out, Op op) {
+  std::size_t i = 0;
+  for (auto _ : state) {
+    op(i & kInputMask);
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+    ++i;
+  }
+}
+
+/// The loop of a carried-state benchmark: step(inputs[i & kInputMask]) on the i-th iteration,
+/// then memory is clobbered (the caller lets its state escape after the loop).
+template <class Inputs, class Step>
+void carry_through(benchmark::State& state, const Inputs& inputs, Step step) {
+  std::size_t i = 0;
+  for (auto _ : state) {
+    step(inputs[i++ & kInputMask]);
+    benchmark::ClobberMemory();
+  }
+}
+
 /// Console output as usual, plus the medians (or the single run without repetitions) kept
-/// per benchmark name for the ratio table.
-class RatioReporter : public benchmark::ConsoleReporter {
+/// per benchmark name (CPU time in ns), for the table a bench file prints after Google's.
+class MedianReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
@@ -79,21 +115,26 @@ class RatioReporter : public benchmark::ConsoleReporter {
     }
   }
 
+ protected:
+  std::map<std::string, double> medians_;
+};
+
+/// MedianReporter with the hamilton / eigen ratio table.
+class RatioReporter : public MedianReporter {
+ public:
   /// Prints "operation/scalar  hamilton ns  eigen ns  ratio" for every complete pair.
   void print_ratio_table() const {
     std::printf("\n%-36s %12s %12s %8s\n", "operation/scalar (median CPU)", "hamilton ns", "eigen ns", "ratio");
     for (const auto& [name, ns] : medians_) {
       const std::string suffix = "/hamilton";
-      if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+      if (name.size() <= suffix.size() || name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+        continue;
       const std::string op = name.substr(0, name.size() - suffix.size());
       const auto eigen = medians_.find(op + "/eigen");
       if (eigen == medians_.end()) continue;
       std::printf("%-36s %12.2f %12.2f %8.2f\n", op.c_str(), ns, eigen->second, ns / eigen->second);
     }
   }
-
- private:
-  std::map<std::string, double> medians_;
 };
 
 /// main() for a bench file: runs the registered benchmarks, then prints the ratio table.

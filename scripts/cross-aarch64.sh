@@ -22,7 +22,7 @@ if command -v ccache >/dev/null 2>&1; then launcher=(ccache); fi
 # The tests that exercise the float fast paths (product, conjugate, inverse, normalisation,
 # division) and the views and conversions built on them.
 tests=(test_algebra test_map test_interop test_constexpr)
-flags=(-std=c++17 -O2 -DNDEBUG -DHAMILTON_TEST_RANDOM_CASES=5000 -I"$HAMILTON_ROOT/include" -I"$HAMILTON_ROOT/tests" -isystem /usr/include/eigen3
+flags=(-std=c++17 -O2 -DNDEBUG -DHAMILTON_TEST_RANDOM_CASES=5000 -I"$HAMILTON_ROOT/include" -I"$HAMILTON_ROOT/tests" -I"$HAMILTON_ROOT/tests/support" -isystem /usr/include/eigen3
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wdouble-promotion -Wundef -Werror
   -Wno-psabi)  # GCC notes that the aarch64 ABI of passing these structs changed in GCC 10.1: no issue here
 gtest=/usr/src/googletest/googletest

@@ -8,6 +8,9 @@ HAMILTON_JOBS="${HAMILTON_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 if command -v ccache >/dev/null 2>&1; then
   export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$HAMILTON_ROOT}"
   export CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
+  # The tests' precompiled header (tests/CMakeLists.txt): ccache caches its users only with
+  # these (the header's text is hashed all the same; none of hamilton's code reads __TIME__).
+  export CCACHE_SLOPPINESS="${CCACHE_SLOPPINESS:-pch_defines,time_macros,include_file_mtime,include_file_ctime}"
 fi
 
 # hamilton_configure BUILD_DIR CXX_COMPILER [cmake args...]
@@ -32,10 +35,20 @@ hamilton_configure() {
   if [[ ! -f "$build_dir/CMakeCache.txt" && -n "${HAMILTON_GENERATOR:-}" ]]; then
     args+=(-G "$HAMILTON_GENERATOR")
   fi
-  if command -v ccache >/dev/null 2>&1; then
-    args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  else
-    args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=)
-  fi
+  # Every compile through scripts/timed-compile.sh, which records its CPU seconds for
+  # scripts/build-cost.sh; then through ccache when installed.
+  local launcher="$HAMILTON_ROOT/scripts/timed-compile.sh"
+  if command -v ccache >/dev/null 2>&1; then launcher+=";ccache"; fi
+  args+=("-DCMAKE_CXX_COMPILER_LAUNCHER=$launcher")
   cmake -S "$HAMILTON_ROOT" -B "$build_dir" "${args[@]}" -DCMAKE_CXX_COMPILER="$cxx_path" "$@"
+}
+
+# hamilton_cpu_seconds: sets HAMILTON_CPU to the CPU seconds (user + system) of this shell's
+# finished children so far. `times` must run in the calling shell, not in a $(...) subshell.
+hamilton_cpu_seconds() {
+  local f
+  f="$(mktemp)"
+  times >"$f"  # second line, the children: "XmY.YYYs XmY.YYYs"
+  HAMILTON_CPU="$(awk 'NR == 2 { n = 0; for (i = 1; i <= 2; i++) { split($i, a, /[ms]/); n += a[1] * 60 + a[2] } printf "%d", n }' "$f")"
+  rm -f "$f"
 }

@@ -1,7 +1,7 @@
 // AttitudeBatch / AttitudeBatchView (attitude_batch.hpp) against the scalar AttitudeLoop fed the
 // same samples: every policy, rates and coning-compensated increments, batch sizes that are not
 // multiples of the vector width, steps inside and outside the polynomial's range, views and
-// slices, NaN isolation.
+// slices, NaN isolation. Lane-by-lane checks from any start (issue 17): test_attitude_batch_lanes.cpp.
 
 #include <gtest/gtest.h>
 
@@ -64,8 +64,8 @@ T worst_difference(const RenormalizationPolicy& policy, std::mt19937_64& rng) {
   std::vector<AttitudeLoop<T>> loops;
   std::normal_distribution<double> nd(0.0, 1.0);
   for (std::size_t i = 0; i < n; ++i) {
-    // Unit and slightly non-unit starts; AttitudeLoop normalises its start, and the batch
-    // starts from the loop's attitude.
+    // Unit and slightly non-unit starts, kept as given by AttitudeLoop (its policy pulls them
+    // to 1) and by the batch, which starts from the loop's attitude.
     Quaternion<T> q = random_unit_quaternion<T>(rng);
     if (i % 5 == 1) q = q * static_cast<T>(1.0 + 1e-3 * nd(rng));
     loops.emplace_back(q, policy);
@@ -138,7 +138,16 @@ TYPED_TEST(AttitudeBatchTest, OwningBatchSlicesAndMatrixInputAgree) {
     hi.update_rates(rates.col(0).data() + 17, rates.col(1).data() + 17, rates.col(2).data() + 17, T(1e-3));
     t.join();
   }
-  for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(owning.attitude(i), sliced.attitude(i)) << i;
+  // The same operations per lane, bit for bit; except that a lane in the scalar tail of a slice
+  // and in a vector chunk of the whole (or the reverse) may differ where the compiler contracts
+  // the two differently into FMAs (-march=native), ~1 ε per step, a random walk over 20: 16 ε.
+  for (std::size_t i = 0; i < n; ++i) {
+#if defined(__FMA__) || defined(__ARM_FEATURE_FMA) || defined(__aarch64__)
+    EXPECT_TRUE(owning.attitude(i).is_approx(sliced.attitude(i), tol<T>(16))) << i;
+#else
+    EXPECT_EQ(owning.attitude(i), sliced.attitude(i)) << i;
+#endif
+  }
   // A copy owns its arrays.
   AttitudeBatch<T> copy = owning;
   copy.set_attitude(0, Quaternion<T>::zero());

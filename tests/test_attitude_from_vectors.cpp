@@ -13,10 +13,10 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 
 #include "hamilton/attitude_from_vectors.hpp"
 #include "hamilton/exponential.hpp"
+#include "registration_support.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -24,32 +24,18 @@ namespace {
 using namespace hamilton;
 using hamilton::test::eps;
 using hamilton::test::tol;
-using Real = long double;
+using test::Real;
 template <class T>
-using Vectors = Eigen::Matrix<T, 3, Eigen::Dynamic>;
+using Vectors = test::Points<T>;
 
 template <class T>
 class AttitudeFromVectors : public ::testing::Test {};
 TYPED_TEST_SUITE(AttitudeFromVectors, test::ScalarTypes, test::ScalarNames);
 
-template <class T>
-void print_max(const char* what, double value_eps) {
-  std::printf("[ max err ] %s %s: %.3g eps\n", what, test::scalar_name<T>(), value_eps);
-}
+using test::print_max;
 
-/// body = R(q_nb)ᵀ reference, in long double, rounded to T.
-template <class T>
-Vectors<T> to_body(const Quaternion<T>& q_nb, const Vectors<T>& ref) {
-  const Eigen::Matrix<Real, 3, 3> R = to_rotation_matrix(q_nb.template cast<Real>().normalized());
-  return (R.transpose() * ref.template cast<Real>()).template cast<T>();
-}
-
-template <class T, class Rng>
-Vectors<T> random_directions(Rng& rng, Eigen::Index n) {
-  Vectors<T> v(3, n);
-  for (Eigen::Index i = 0; i < n; ++i) v.col(i) = test::random_unit_vector<T>(rng);
-  return v;
-}
+using test::random_directions;
+using test::to_body;
 
 /// Wahba's loss ½ Σ w |r̂ − R b̂|² in long double.
 template <class T>
@@ -64,27 +50,17 @@ Real wahba_loss(const Quaternion<Real>& q, const Vectors<T>& b, const Vectors<T>
   return l;
 }
 
-/// The optimum on the T-rounded data: Davenport's K in long double, Eigen's SelfAdjointEigenSolver.
+/// The optimum on the T-rounded data: Davenport's K in long double, the support header's
+/// long-double Jacobi.
 template <class T>
 Quaternion<Real> reference_attitude(const Vectors<T>& b, const Vectors<T>& r, const std::vector<T>& w) {
-  Eigen::Matrix<Real, 3, 3> B = Eigen::Matrix<Real, 3, 3>::Zero();
-  for (Eigen::Index i = 0; i < b.cols(); ++i)
-    B += static_cast<Real>(w[static_cast<std::size_t>(i)]) * b.col(i).template cast<Real>().normalized() *
-         r.col(i).template cast<Real>().normalized().transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<Real, 4, 4>> es(detail::horn_matrix(B));
-  const Eigen::Matrix<Real, 4, 1> v = es.eigenvectors().col(3);
-  return canonical(Quaternion<Real>(v(0), v(1), v(2), v(3)));
+  return test::eigen4_reference(test::reference_davenport_matrix(b, r, w.data())).dominant_quaternion();
 }
 
 /// (λ₁ − λ₂)/‖K‖_F of Davenport's K in long double (equal weights).
 template <class T>
 Real reference_gap(const Vectors<T>& b, const Vectors<T>& r) {
-  Eigen::Matrix<Real, 3, 3> B = Eigen::Matrix<Real, 3, 3>::Zero();
-  for (Eigen::Index i = 0; i < b.cols(); ++i)
-    B += b.col(i).template cast<Real>().normalized() * r.col(i).template cast<Real>().normalized().transpose();
-  const Eigen::Matrix<Real, 4, 4> K = detail::horn_matrix(B);
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<Real, 4, 4>> es(K);
-  return (es.eigenvalues()(3) - es.eigenvalues()(2)) / K.norm();
+  return test::reference_relative_gap(test::reference_davenport_matrix(b, r));
 }
 
 TYPED_TEST(AttitudeFromVectors, NoiseFreeIsExact) {

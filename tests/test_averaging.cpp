@@ -12,10 +12,10 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 
 #include "hamilton/averaging.hpp"
 #include "hamilton/exponential.hpp"
+#include "registration_support.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -23,16 +23,13 @@ namespace {
 using namespace hamilton;
 using hamilton::test::eps;
 using hamilton::test::tol;
-using Real = long double;
+using test::Real;
 
 template <class T>
 class Averaging : public ::testing::Test {};
 TYPED_TEST_SUITE(Averaging, test::ScalarTypes, test::ScalarNames);
 
-template <class T>
-void print_max(const char* what, double value_eps) {
-  std::printf("[ max err ] %s %s: %.3g eps\n", what, test::scalar_name<T>(), value_eps);
-}
+using test::print_max;
 
 /// A cluster of n rotations within `spread` rad of a random centre (random signs).
 template <class T, class Rng>
@@ -48,16 +45,10 @@ std::vector<Quaternion<T>> cluster(Rng& rng, int n, double spread, Quaternion<T>
   return out;
 }
 
+/// The average on the T-rounded inputs: Markley's M in long double, the support header's Jacobi.
 template <class T>
 Quaternion<Real> reference_average(const std::vector<Quaternion<T>>& qs, const std::vector<T>& w) {
-  Eigen::Matrix<Real, 4, 4> M = Eigen::Matrix<Real, 4, 4>::Zero();
-  for (std::size_t i = 0; i < qs.size(); ++i) {
-    const Eigen::Matrix<Real, 4, 1> c = qs[i].coeffs().template cast<Real>().normalized();
-    M += static_cast<Real>(w[i]) * c * c.transpose();
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<Real, 4, 4>> es(M);
-  const Eigen::Matrix<Real, 4, 1> v = es.eigenvectors().col(3);
-  return canonical(Quaternion<Real>(v(0), v(1), v(2), v(3)));
+  return test::eigen4_reference(test::reference_average_matrix(qs, w)).dominant_quaternion();
 }
 
 TYPED_TEST(Averaging, SignFlipsDoNotChangeTheResult) {

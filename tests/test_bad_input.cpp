@@ -8,6 +8,7 @@
 
 #include "hamilton/quaternion.hpp"
 #include "hamilton/quaternion_map.hpp"
+#include "hamilton/rotation.hpp"
 #include "test_support.hpp"
 
 namespace hamilton::test {
@@ -257,6 +258,41 @@ TYPED_TEST(BadInput, NonUnitInputsAreValidForTheAlgebra) {
   // is exact and 1/5 rounds once, the product once).
   const Q n = Q(T(0), T(0), T(3), T(4)).normalized();
   EXPECT_LE(max_abs_diff(n, Q(T(0), T(0), T(3) / T(5), T(4) / T(5))), tol<T>(1.0)) << n;
+}
+
+// checked_from_rotation_matrix on matrices whose determinant underflows although its sign is
+// clear: a uniform power-of-two scale cannot bring entries that span 1 and the subnormals back to
+// a representable det, row and column scaling does. And the all-zero matrix: no nearest rotation.
+TYPED_TEST(BadInput, RotationMatrixCheckFindsTheDeterminantSignOfMixedScales) {
+  using T = TypeParam;
+  using M = Eigen::Matrix<T, 3, 3>;
+  const T tiny = std::numeric_limits<T>::denorm_min() * T(64);  // subnormal, exact
+  const T huge = std::numeric_limits<T>::max() / T(4);
+  // Each case: a diagonal or permuted matrix of mixed magnitudes, det sign ±1 (det itself rounds
+  // to 0 or overflows in T).
+  const std::vector<std::pair<M, int>> cases = {
+      {(M() << T(1), T(0), T(0), T(0), tiny, T(0), T(0), T(0), -tiny).finished(), -1},
+      {(M() << T(1), T(0), T(0), T(0), tiny, T(0), T(0), T(0), tiny).finished(), +1},
+      {(M() << T(0), tiny, T(0), T(1), T(0), T(0), T(0), T(0), tiny).finished(), -1},  // a swap: reflection
+      {(M() << huge, T(0), T(0), T(0), huge, T(0), T(0), T(0), -tiny).finished(), -1},
+      {(M() << huge, T(0), T(0), T(0), tiny, T(0), T(0), T(0), T(2)).finished(), +1},
+  };
+  for (const auto& [m, sign] : cases) {
+    const auto chk = checked_from_rotation_matrix(m);
+    if (sign < 0) {
+      EXPECT_EQ(chk.status, RotationMatrixStatus::reflection) << m;
+      EXPECT_TRUE(all_nan(chk.quaternion)) << chk.quaternion;
+    } else {
+      EXPECT_EQ(chk.status, RotationMatrixStatus::not_orthonormal) << m;
+      EXPECT_TRUE(is_unit(chk.quaternion, tol<T>(8))) << chk.quaternion;
+      EXPECT_GE(chk.quaternion.w(), T(0)) << chk.quaternion;
+    }
+  }
+  // All zero: det 0, not a reflection; the nearest rotation is undefined, so the quaternion is all-NaN.
+  const auto zero = checked_from_rotation_matrix(M::Zero().eval());
+  EXPECT_EQ(zero.status, RotationMatrixStatus::not_orthonormal);
+  EXPECT_TRUE(all_nan(zero.quaternion)) << zero.quaternion;
+  EXPECT_TRUE(all_nan(nearest_rotation_quaternion(M::Zero().eval())));
 }
 
 }  // namespace

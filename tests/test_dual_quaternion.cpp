@@ -22,6 +22,7 @@
 
 #include "hamilton/dual_quaternion.hpp"
 #include "test_support.hpp"
+#include "transform_support.hpp"
 
 #if HAMILTON_HAVE_CERES_JET
 #include <ceres/jet.h>
@@ -30,19 +31,10 @@
 namespace hamilton {
 namespace {
 
+using test::random_transform;
 using test::tol;
 using Real = long double;
 using M4R = Eigen::Matrix<Real, 4, 4>;
-
-template <class T>
-int cases() {
-  return std::is_same_v<T, long double> ? 5000 : 20000;
-}
-
-template <class T, class Rng>
-RigidTransform<T> random_transform(Rng& rng, double scale = 10.0) {
-  return RigidTransform<T>(test::random_unit_quaternion<T>(rng), test::random_vector<T>(rng, scale));
-}
 
 template <class T, class Rng>
 DualQuaternion<T> random_dual_quaternion(Rng& rng) {
@@ -83,7 +75,7 @@ TYPED_TEST(DualQuaternionTyped, Algebra) {
   EXPECT_EQ(eps_unit * eps_unit, DQ(Quaternion<T>::zero(), Quaternion<T>::zero()));  // ε² = 0
   EXPECT_EQ(DQ() * eps_unit, eps_unit);
   Real worst_assoc = 0, worst_inv = 0, worst_conj = 0;
-  for (int i = 0; i < cases<T>() / 4; ++i) {
+  for (int i = 0; i < test::transform_cases<T>() / 4; ++i) {
     const DQ a = random_dual_quaternion<T>(rng), b = random_dual_quaternion<T>(rng), c = random_dual_quaternion<T>(rng);
     worst_assoc = std::max(worst_assoc, dq_diff((a * b) * c, a * (b * c)) / Real(64) / Real(test::eps<T>()));
     worst_inv = std::max(worst_inv, dq_diff(a * a.inverse(), DQ()) / Real(16) / Real(test::eps<T>()));
@@ -120,7 +112,7 @@ TYPED_TEST(DualQuaternionTyped, RigidTransformCorrespondence) {
   auto rng = test::make_rng();
   SCOPED_TRACE(test::seed_trace());
   Real worst_rt = 0, worst_comp = 0, worst_pt = 0, worst_sandwich = 0;
-  for (int i = 0; i < cases<T>(); ++i) {
+  for (int i = 0; i < test::transform_cases<T>(); ++i) {
     const auto a = random_transform<T>(rng), b = random_transform<T>(rng);
     const Vector3<T> p = test::random_vector<T>(rng, 10.0);
     const Real sa = Real(a.translation().norm()), sb = Real(b.translation().norm());
@@ -158,7 +150,7 @@ TYPED_TEST(DualQuaternionTyped, ScrewParameters) {
   EXPECT_TRUE(transform(X, Vector3<T>(T(1), T(0), T(0))).isApprox(Vector3<T>(T(1), T(0), T(2)), tol<T>(8)));  // on the axis
   EXPECT_TRUE(transform(X, Vector3<T>::Zero()).isApprox(Vector3<T>(T(1), T(-1), T(2)), tol<T>(8)));
   Real worst = 0;
-  for (int i = 0; i < cases<T>() / 4; ++i) {
+  for (int i = 0; i < test::transform_cases<T>() / 4; ++i) {
     const auto a = random_transform<T>(rng);
     const DualQuaternion<T> q = from_rigid_transform(a);
     const ScrewParameters<T> sp = to_screw(q);

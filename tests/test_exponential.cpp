@@ -22,6 +22,7 @@
 #include "hamilton/exponential.hpp"
 #include "hamilton/hamilton.hpp"
 #include "test_support.hpp"
+#include "error_in_eps.hpp"
 
 #if HAMILTON_HAVE_CERES_JET
 #include <ceres/jet.h>
@@ -32,6 +33,9 @@ namespace {
 
 using test::kRandomCases;
 using test::make_rng;
+using MaxError = test::MaxErrorInEps;
+using test::ld_eps;
+using test::max_diff_ld;
 using test::max_abs_diff;
 using test::seed_trace;
 using test::scalar_name;
@@ -39,30 +43,6 @@ using test::tol;
 using LD = long double;
 template <class T>
 using V3 = Eigen::Matrix<T, 3, 1>;
-
-/// test::max_abs_diff as a long double (errors are computed in long double).
-template <class A, class B>
-LD max_diff_ld(const QuaternionBase<A>& p, const QuaternionBase<B>& q) {
-  return static_cast<LD>(max_abs_diff(p, q));
-}
-
-/// ε of T as a long double: errors are measured in long double, in units of the tested type's ε.
-template <class T>
-constexpr LD eps() {
-  return static_cast<LD>(std::numeric_limits<T>::epsilon());
-}
-
-
-
-/// Running maximum of an error in units of ε, printed at the end of the test.
-struct MaxError {
-  std::string what;
-  LD value = 0;
-  void add(LD e) {
-    if (e > value) value = e;
-  }
-  void print() const { std::printf("[ max err ] %-52s %8.3f eps\n", what.c_str(), static_cast<double>(value)); }
-};
 
 // --- long double references (trig formulas, guarded at zero) -----------------------------
 
@@ -124,12 +104,12 @@ LD rotation_angle_between(const Quaternion<T>& p, const Quaternion<T>& q) {
 
 template <class T>
 LD rel_err_eps(const V3<T>& got, const V3<LD>& ref) {
-  return (got.template cast<LD>() - ref).norm() / (ref.norm() * eps<T>());
+  return (got.template cast<LD>() - ref).norm() / (ref.norm() * ld_eps<T>());
 }
 
 template <class T>
 LD abs_err_eps(const Quaternion<T>& got, const Quaternion<LD>& ref) {
-  return max_diff_ld(got.template cast<LD>(), ref) / eps<T>();
+  return max_diff_ld(got.template cast<LD>(), ref) / ld_eps<T>();
 }
 
 template <class T>
@@ -157,7 +137,7 @@ TYPED_TEST(ExponentialTest, ExpOfLogIsIdentityForGeneralQuaternions) {
   for (int n = 0; n < kRandomCases; ++n) {
     const Quaternion<T> q = test::random_quaternion<T>(rng);
     const LD e = max_abs_diff(exp(log(q)).template cast<LD>(), q.template cast<LD>()) /
-                 (q.template cast<LD>().norm() * eps<T>());
+                 (q.template cast<LD>().norm() * ld_eps<T>());
     err.add(e);
     // log: ~2ε in ln|q| and the angle α ≤ π; exp: e^(ln|q|) amplifies the absolute error of
     // ln|q| into a relative one, cos/sin of α ≤ π add ≈ πε. 8ε covers both with margin.
@@ -180,7 +160,7 @@ TYPED_TEST(ExponentialTest, LogOfExpIsIdentityBelowPi) {
     // 1/sin|v| near π (≤ 7.1 at |v| = 3) and scales with |v|; the error is measured relative to
     // 1 + |v|/sin|v| (≈ 2 at small |v|).
     const LD scale = 1 + (nv == 0 ? 1.0L : nv / std::sin(nv));
-    const LD e = max_abs_diff(log(exp(q)).template cast<LD>(), q.template cast<LD>()) / (scale * eps<T>());
+    const LD e = max_abs_diff(log(exp(q)).template cast<LD>(), q.template cast<LD>()) / (scale * ld_eps<T>());
     err.add(e);
     ASSERT_LE(e, 4) << q;  // exp: ~2ε per coefficient, log: atan2 + division ~2ε
   }
@@ -219,15 +199,15 @@ TYPED_TEST(ExponentialAccuracyTest, ExpAndLogAgainstLongDouble) {
     const Quaternion<LD> re = ref_exp(q);
     const LD nv = q.vec().template cast<LD>().norm();
     // exp: cos and sin of |v| carry |v|·ε from the rounding of |v|; 3ε + |v|ε.
-    const LD e_exp = max_abs_diff(exp(q).template cast<LD>(), re) / (re.norm() * eps<T>());
+    const LD e_exp = max_abs_diff(exp(q).template cast<LD>(), re) / (re.norm() * ld_eps<T>());
     exp_err.add(e_exp / (1 + nv));
     ASSERT_LE(e_exp, 3 * (1 + nv)) << q;
     const Quaternion<LD> rl = ref_log(q);
     const Quaternion<T> l = log(q);
     // ln|q|: the ≤ 1.75ε relative error of |q|² (4 squares, 3 sums) is ≤ 0.9ε absolute after
     // halving; ln's own rounding is ½ ulp relative to ln|q|²: bounded by 1 + |ln|q|| in ε.
-    const LD e_s = std::fabs(static_cast<LD>(l.w()) - rl.w()) / ((1 + std::fabs(rl.w())) * eps<T>());
-    const LD e_v = (l.vec().template cast<LD>() - rl.vec()).norm() / (rl.vec().norm() * eps<T>());
+    const LD e_s = std::fabs(static_cast<LD>(l.w()) - rl.w()) / ((1 + std::fabs(rl.w())) * ld_eps<T>());
+    const LD e_v = (l.vec().template cast<LD>() - rl.vec()).norm() / (rl.vec().norm() * ld_eps<T>());
     log_scalar.add(e_s);
     log_vec.add(e_v);
     ASSERT_LE(e_s, 2) << q;
@@ -310,7 +290,7 @@ TYPED_TEST(ExponentialTest, PowLaws) {
     EXPECT_EQ(pow(q, T(0)), Quaternion<T>::identity());  // exp(0·log q) = exp(0) = 1 exactly
     // pow(q, ½)² = exp(½ log q)² = exp(log q): exp(log q)'s 8ε plus one product (2ε).
     const Quaternion<T> r = pow(q, T(0.5));
-    const LD e = max_abs_diff((r * r).template cast<LD>(), q.template cast<LD>()) / (nq * eps<T>());
+    const LD e = max_abs_diff((r * r).template cast<LD>(), q.template cast<LD>()) / (nq * ld_eps<T>());
     half.add(e);
     ASSERT_LE(e, 10) << q;
     ASSERT_LE(max_abs_diff(pow(q, T(1)), q), tol<T>(8) * static_cast<T>(nq)) << q;  // = exp(log q)
@@ -320,7 +300,7 @@ TYPED_TEST(ExponentialTest, PowLaws) {
       const Quaternion<T> c = q.w() < 0 ? Quaternion<T>(-q) : q;
       const T t = static_cast<T>(ut(rng));
       const V3<LD> expect = ref_rotation_vector(c) * static_cast<LD>(t);
-      const LD ef = (to_rotation_vector(pow(c, t)).template cast<LD>() - expect).norm() / eps<T>();
+      const LD ef = (to_rotation_vector(pow(c, t)).template cast<LD>() - expect).norm() / ld_eps<T>();
       frac.add(ef);
       ASSERT_LE(ef, 8) << c << " t=" << t;  // |φ| ≤ π: log, t·, exp, to_rotation_vector ≈ 2ε·π
     }
@@ -347,7 +327,7 @@ TYPED_TEST(ExponentialTest, FromRotationVectorMatchesEigenAngleAxis) {
     if (theta == T(0)) continue;
     const Quaternion<T> ours = from_rotation_vector(phi);
     const Quaternion<T> eigen = from_eigen(Eigen::Quaternion<T>(Eigen::AngleAxis<T>(theta, phi / theta)));
-    const LD e = max_diff_ld(ours.template cast<LD>(), eigen.template cast<LD>()) / eps<T>();
+    const LD e = max_diff_ld(ours.template cast<LD>(), eigen.template cast<LD>()) / ld_eps<T>();
     err.add(e);
     ASSERT_LE(e, 4) << phi.transpose();  // each side ~1.5ε (Eigen also rounds |φ| and φ/|φ|)
   }
@@ -363,7 +343,7 @@ TYPED_TEST(ExponentialTest, ToRotationVectorMatchesEigenAngleAxis) {
     const Quaternion<T> q = test::random_unit_quaternion<T>(rng);
     const Eigen::AngleAxis<T> aa(to_eigen(q));
     const V3<T> eigen = aa.angle() * aa.axis();
-    const LD e = (to_rotation_vector(q) - eigen).template cast<LD>().norm() / (EIGEN_PI * eps<T>());
+    const LD e = (to_rotation_vector(q) - eigen).template cast<LD>().norm() / (EIGEN_PI * ld_eps<T>());
     err.add(e);
     ASSERT_LE(e, 4) << q;  // same formula in Eigen; the two differ by the roundings of |v|, atan2, /
   }
@@ -400,17 +380,17 @@ TYPED_TEST(ExponentialTest, RotationVectorRoundTripsUniform) {
   for (int n = 0; n < kRandomCases; ++n) {
     const Quaternion<T> q = test::random_unit_quaternion<T>(rng);
     const V3<T> phi = to_rotation_vector(q);
-    ASSERT_LE(static_cast<LD>(phi.norm()), static_cast<LD>(EIGEN_PI) * (1 + 2 * eps<T>())) << q;  // θ ∈ [0, π]
+    ASSERT_LE(static_cast<LD>(phi.norm()), static_cast<LD>(EIGEN_PI) * (1 + 2 * ld_eps<T>())) << q;  // θ ∈ [0, π]
     const Quaternion<T> c = q.w() < 0 ? Quaternion<T>(-q) : q;
-    const LD e = max_diff_ld(from_rotation_vector(phi), c) / eps<T>();
+    const LD e = max_diff_ld(from_rotation_vector(phi), c) / ld_eps<T>();
     q_err.add(e);
     ASSERT_LE(e, 6) << q;  // the 4ε of to_rotation_vector (|φ| ≤ π) through from's 3ε
     const V3<T> psi = random_rotation_vector<T>(rng, 0.0L, 3.1L);
     const LD f = (to_rotation_vector(from_rotation_vector(psi)) - psi).template cast<LD>().norm() /
-                 (psi.template cast<LD>().norm() * eps<T>());
+                 (psi.template cast<LD>().norm() * ld_eps<T>());
     phi_err.add(f);
     ASSERT_LE(f, 8) << psi.transpose();  // 3ε into q, recovered through atan2 (≤ 4ε)
-    const LD en = std::fabs(from_rotation_vector(psi).template cast<LD>().norm() - 1) / eps<T>();
+    const LD en = std::fabs(from_rotation_vector(psi).template cast<LD>().norm() - 1) / ld_eps<T>();
     norm_err.add(en);
     ASSERT_LE(en, 2) << psi.transpose();  // cos² + (s|φ|)²: each term ~1ε, and they sum to 1
   }
@@ -471,9 +451,9 @@ TYPED_TEST(ExponentialTest, RotationVectorsNearHalfTurn) {
       err.add(e);
       ASSERT_LE(e, 4) << q;  // as for uniform rotations: atan2 near π/2 is well conditioned
     }
-    ASSERT_LE(static_cast<LD>(phi.norm()), pi * (1 + 2 * eps<T>())) << q;
+    ASSERT_LE(static_cast<LD>(phi.norm()), pi * (1 + 2 * ld_eps<T>())) << q;
     const Quaternion<T> c = q.w() < 0 ? Quaternion<T>(-q) : q;
-    const LD e2 = max_diff_ld(from_rotation_vector(phi), c) / eps<T>();
+    const LD e2 = max_diff_ld(from_rotation_vector(phi), c) / ld_eps<T>();
     rt.add(e2);
     ASSERT_LE(e2, 6) << q;  // as in the uniform round trip
   }
@@ -497,7 +477,7 @@ TYPED_TEST(ExponentialTest, ContinuousAcrossSeriesLimits) {
   const LD limit_atan = static_cast<LD>(detail::AtanRatioSeriesLimit<T>::value);
   const LD limit_half = static_cast<LD>(detail::HalfAngleSeriesLimit<T>::value);
   MaxError err{std::string("series/trig switch: neighbours' difference, ") + scalar_name<T>()};
-  auto ulps = [](T a, T b) { return std::fabs(static_cast<LD>(a) - static_cast<LD>(b)) / (std::fabs(static_cast<LD>(a)) * eps<T>()); };
+  auto ulps = [](T a, T b) { return std::fabs(static_cast<LD>(a) - static_cast<LD>(b)) / (std::fabs(static_cast<LD>(a)) * ld_eps<T>()); };
   // to_rotation_vector and log on q = (1, x, 0, 0): the series for x² ≤ limit (w = 1).
   {
     const T x0 = static_cast<T>(std::sqrt(limit_atan));
@@ -520,7 +500,7 @@ TYPED_TEST(ExponentialTest, ContinuousAcrossSeriesLimits) {
     for (int k = 0; k < 128; ++k, x = std::nextafter(x, T(1))) {
       const Quaternion<T> q(1, x, 0, 0);
       const LD ref = ref_rotation_vector(q).x();
-      ASSERT_LE(std::fabs(static_cast<LD>(to_rotation_vector(q).x()) - ref) / (ref * eps<T>()), 2) << x;
+      ASSERT_LE(std::fabs(static_cast<LD>(to_rotation_vector(q).x()) - ref) / (ref * ld_eps<T>()), 2) << x;
     }
   }
   // from_rotation_vector and exp: the polynomial for θ² ≤ limit.

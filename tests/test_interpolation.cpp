@@ -23,6 +23,7 @@
 
 #include "hamilton/hamilton.hpp"
 #include "hamilton/interpolation.hpp"
+#include "error_in_eps.hpp"
 #include "test_support.hpp"
 
 #if HAMILTON_HAVE_CERES_JET
@@ -34,6 +35,9 @@ namespace {
 
 using test::kRandomCases;
 using test::make_rng;
+using MaxError = test::MaxErrorInEps;
+using test::ld_eps;
+using test::max_diff_ld;
 using test::max_abs_diff;
 using test::seed_trace;
 using test::scalar_name;
@@ -41,29 +45,6 @@ using test::tol;
 using LD = long double;
 template <class T>
 using V3 = Eigen::Matrix<T, 3, 1>;
-
-/// test::max_abs_diff as a long double (errors are computed in long double).
-template <class A, class B>
-LD max_diff_ld(const QuaternionBase<A>& p, const QuaternionBase<B>& q) {
-  return static_cast<LD>(max_abs_diff(p, q));
-}
-
-/// ε of T as a long double: errors are measured in long double, in units of the tested type's ε.
-template <class T>
-constexpr LD eps() {
-  return static_cast<LD>(std::numeric_limits<T>::epsilon());
-}
-
-
-
-struct MaxError {
-  std::string what;
-  LD value = 0;
-  void add(LD e) {
-    if (e > value) value = e;
-  }
-  void print() const { std::printf("[ max err ] %-52s %8.3f eps\n", what.c_str(), static_cast<double>(value)); }
-};
 
 /// The end on a's side: b, or −b when a·b < 0.
 template <class T>
@@ -91,7 +72,7 @@ LD rotation_angle_between(const Quaternion<T>& p, const Quaternion<T>& q) {
 
 template <class T>
 LD norm_err_eps(const Quaternion<T>& q) {
-  return std::fabs(q.template cast<LD>().norm() - 1) / eps<T>();
+  return std::fabs(q.template cast<LD>().norm() - 1) / ld_eps<T>();
 }
 
 /// b = a ⊗ exp(½ φ) with |φ| = angle about a random axis, computed in long double, rounded to T.
@@ -131,7 +112,7 @@ TYPED_TEST(InterpolationTest, SlerpEndPointsNormAndSpeed) {
     const Quaternion<T> b = test::random_unit_quaternion<T>(rng);
     const T t = static_cast<T>(ut(rng));
     ASSERT_EQ(slerp(a, b, T(0)), a);  // cos 0 = 1, sin 0 = 0: exactly a
-    const LD e1 = max_diff_ld(slerp(a, b, T(1)), near_end(a, b)) / eps<T>();
+    const LD e1 = max_diff_ld(slerp(a, b, T(1)), near_end(a, b)) / ld_eps<T>();
     end1.add(e1);
     ASSERT_LE(e1, 3) << a << b;  // u = c − (a·c)a (~2ε), then cos θ·a + (sin θ/|u|)·u (~1ε)
     const Quaternion<T> q = slerp(a, b, t);
@@ -140,7 +121,7 @@ TYPED_TEST(InterpolationTest, SlerpEndPointsNormAndSpeed) {
     // cos²(tθ)|a|² + sin²(tθ)|ê|² + 2 cos sin (a·ê): inputs ≤ ½ε off unit, |ê| and the
     // cross term (a·u ≈ 2ε, times sin(tθ)/|u| ≤ 1) about 1ε each.
     ASSERT_LE(en, 3) << a << b << " t=" << t;
-    const LD es = std::fabs(rotation_angle_between(a, q) - static_cast<LD>(t) * rotation_angle_between(a, b)) / eps<T>();
+    const LD es = std::fabs(rotation_angle_between(a, q) - static_cast<LD>(t) * rotation_angle_between(a, b)) / ld_eps<T>();
     speed.add(es);
     ASSERT_LE(es, 8) << a << b << " t=" << t;  // angles ≤ π, ~2ε each in q; the angle doubles it
   }
@@ -160,7 +141,7 @@ TYPED_TEST(InterpolationTest, SlerpMatchesEigen) {
     const Quaternion<T> b = test::random_unit_quaternion<T>(rng);
     const T t = static_cast<T>(ut(rng));
     const Quaternion<T> eigen = from_eigen(to_eigen(a).slerp(t, to_eigen(b)));
-    const LD e = max_diff_ld(slerp(a, b, t), eigen) / eps<T>();
+    const LD e = max_diff_ld(slerp(a, b, t), eigen) / ld_eps<T>();
     err.add(e);
     // Eigen: acos(|a·b|), three sin, two divisions (~3ε); ours ~2ε.
     ASSERT_LE(e, 6) << a << b << " t=" << t;
@@ -184,10 +165,10 @@ TYPED_TEST(InterpolationAccuracyTest, SlerpAgainstLongDouble) {
     if (n % 4 == 3) b = -b;
     const T t = static_cast<T>(ut(rng));
     const Quaternion<LD> ref = ref_slerp(a, b, t);
-    const LD e = max_diff_ld(slerp(a, b, t).template cast<LD>(), ref) / eps<T>();
+    const LD e = max_diff_ld(slerp(a, b, t).template cast<LD>(), ref) / ld_eps<T>();
     ours.add(e);
     ASSERT_LE(e, 3) << a << b << " t=" << t;  // as the norm bound: ~1ε per term
-    eigen.add(max_diff_ld(from_eigen(to_eigen(a).slerp(t, to_eigen(b))).template cast<LD>(), ref) / eps<T>());
+    eigen.add(max_diff_ld(from_eigen(to_eigen(a).slerp(t, to_eigen(b))).template cast<LD>(), ref) / ld_eps<T>());
   }
   ours.print();
   eigen.print();
@@ -213,8 +194,8 @@ TYPED_TEST(InterpolationTest, SlerpNearlyEqualPairs) {
     // Reference: long double for float and double; Eigen (linear branch at this distance) for
     // long double. Both exact to ~1ε here: the weights are 1 − t and t to O(θ²) = O(1e-18).
     const LD e = std::is_same_v<T, LD>
-                     ? static_cast<LD>(max_diff_ld(q, from_eigen(to_eigen(a).slerp(t, to_eigen(b))))) / eps<T>()
-                     : max_diff_ld(q.template cast<LD>(), ref_slerp(a, b, t)) / eps<T>();
+                     ? static_cast<LD>(max_diff_ld(q, from_eigen(to_eigen(a).slerp(t, to_eigen(b))))) / ld_eps<T>()
+                     : max_diff_ld(q.template cast<LD>(), ref_slerp(a, b, t)) / ld_eps<T>();
     err.add(e);
     ASSERT_LE(e, 3) << a << b << " t=" << t;
     ASSERT_LE(max_abs_diff(slerp(a, b, T(1)), near_end(a, b)), tol<T>(3)) << a << b;
@@ -265,7 +246,7 @@ TYPED_TEST(InterpolationTest, SlerpIsConstantSpeedPowerAndExtrapolates) {
     const Quaternion<T> q = slerp(a, b, t);
     // The constant-speed form through the exponential: a ⊗ exp(t log(a* ⊗ c)).
     const Quaternion<T> p = a * pow(a.conjugate() * near_end(a, b), t);
-    const LD e = max_diff_ld(q, p) / eps<T>();
+    const LD e = max_diff_ld(q, p) / ld_eps<T>();
     err.add(e);
     ASSERT_LE(e, 16) << a << b << " t=" << t;  // pow: log + exp (~8ε·|t|) and two products
     const LD en = norm_err_eps(q);
@@ -296,8 +277,8 @@ TYPED_TEST(InterpolationTest, SlerpContinuousAcrossSeriesLimit) {
     const T t = static_cast<T>(n % 11) / T(10);
     const Quaternion<T> q = slerp(a, b, t);
     const LD e = std::is_same_v<T, LD>
-                     ? static_cast<LD>(max_diff_ld(q, from_eigen(to_eigen(a).slerp(t, to_eigen(b))))) / eps<T>()
-                     : max_diff_ld(q.template cast<LD>(), ref_slerp(a, b, t)) / eps<T>();
+                     ? static_cast<LD>(max_diff_ld(q, from_eigen(to_eigen(a).slerp(t, to_eigen(b))))) / ld_eps<T>()
+                     : max_diff_ld(q.template cast<LD>(), ref_slerp(a, b, t)) / ld_eps<T>();
     err.add(e);
     ASSERT_LE(e, 3) << a << b << " t=" << t;  // the same bound on both sides: continuous
   }
@@ -349,14 +330,14 @@ TYPED_TEST(InterpolationTest, NlerpProperties) {
     ASSERT_LE(max_abs_diff(nlerp(a, b, T(0)), a), tol<T>(2)) << a << b;
     ASSERT_LE(max_abs_diff(nlerp(a, b, T(1)), near_end(a, b)), tol<T>(2)) << a << b;
     ASSERT_EQ(nlerp(a, b, t), nlerp(a, Quaternion<T>(-b), t)) << a << b;  // shortest path either way
-    const LD em = max_diff_ld(nlerp(a, b, T(0.5)), slerp(a, b, T(0.5))) / eps<T>();
+    const LD em = max_diff_ld(nlerp(a, b, T(0.5)), slerp(a, b, T(0.5))) / ld_eps<T>();
     mid.add(em);
     ASSERT_LE(em, 4) << a << b;  // both ~2ε from the exact midpoint
     if (n % 2 == 1) {
       // The documented speed error: ≤ 0.15 % of the swept angle at 0.6 rad.
       const LD swept = rotation_angle_between(a, b);
       const LD dev = std::fabs(rotation_angle_between(a, q) - static_cast<LD>(t) * swept);
-      ASSERT_LE(dev, 0.0015L * swept + 8 * eps<T>()) << a << b << " t=" << t;
+      ASSERT_LE(dev, 0.0015L * swept + 8 * ld_eps<T>()) << a << b << " t=" << t;
     }
   }
   norm.print();

@@ -27,6 +27,8 @@
 
 #include <Eigen/Core>
 
+#include "error_in_eps.hpp"
+#include "finite_differences.hpp"
 #include "hamilton/jacobians.hpp"
 #include "hamilton/perturbation.hpp"
 #include "hamilton/rotation.hpp"
@@ -40,6 +42,9 @@ namespace hamilton {
 namespace {
 
 using test::make_rng;
+using MaxError = test::MaxErrorInEps;
+using test::kPiLD;
+using test::ld_eps;
 using test::scalar_name;
 using test::seed_trace;
 using LD = long double;
@@ -47,22 +52,6 @@ template <class T, int N>
 using Vec = Eigen::Matrix<T, N, 1>;
 template <class T>
 using V3 = Eigen::Matrix<T, 3, 1>;
-
-const LD kPi = 3.141592653589793238462643383279502884L;
-
-template <class T>
-constexpr LD eps() {
-  return static_cast<LD>(std::numeric_limits<T>::epsilon());
-}
-
-struct MaxError {
-  std::string what;
-  LD value = 0;
-  void update(LD e) {
-    if (e > value || std::isnan(e)) value = e;
-  }
-  void print() const { std::printf("[ max err ] %-62s %8.3f eps\n", what.c_str(), static_cast<double>(value)); }
-};
 
 /// The inputs of one case: unit q and p with q ⊖ p = tau, a vector v, a rotation vector delta.
 template <class S>
@@ -88,11 +77,11 @@ Case<T> make_case(Rng& rng, Set set) {
   const auto angle = [&]() -> LD {
     switch (set) {
       case Set::uniform:
-        return static_cast<LD>(u(rng)) * (kPi - 0.02L);
+        return static_cast<LD>(u(rng)) * (kPiLD - 0.02L);
       case Set::tiny:
         return std::pow(10.0L, static_cast<LD>(-16.0 + 8.0 * u(rng)));
       default:
-        return kPi - std::pow(10.0L, static_cast<LD>(-6.0 + 4.5 * u(rng)));
+        return kPiLD - std::pow(10.0L, static_cast<LD>(-6.0 + 4.5 * u(rng)));
     }
   };
   Case<LD> c;
@@ -290,7 +279,7 @@ struct RightMinusLhs {
   }
   template <class T>
   static bool fd_safe(const Case<T>& c) {
-    return angle_below(c.p.conjugate() * c.q, kPi - 0.01L);
+    return angle_below(c.p.conjugate() * c.q, kPiLD - 0.01L);
   }
 };
 struct RightMinusRhs {
@@ -306,7 +295,7 @@ struct RightMinusRhs {
   }
   template <class T>
   static bool fd_safe(const Case<T>& c) {
-    return angle_below(c.p.conjugate() * c.q, kPi - 0.01L);
+    return angle_below(c.p.conjugate() * c.q, kPiLD - 0.01L);
   }
 };
 struct ToRotationVector {
@@ -322,7 +311,7 @@ struct ToRotationVector {
   }
   template <class T>
   static bool fd_safe(const Case<T>& c) {
-    return angle_below(c.q, kPi - 0.01L);
+    return angle_below(c.q, kPiLD - 0.01L);
   }
 };
 struct FromRotationVector {
@@ -408,21 +397,10 @@ struct LeftMinusCoeffs {
 
 // --- References -----------------------------------------------------------------------------------
 
-/// ∂f/∂d at d = 0 by the 6th-order central difference in long double (step 2e-3: the truncation,
-/// h⁶, and long double's rounding, ε_ld/h, are both near 1e-16 there).
+/// ∂f/∂d at d = 0 by test::central_difference (6th order, long double, step 2e-3).
 template <class Op>
 Eigen::Matrix<LD, Op::rows, Op::cols> central_difference(const Case<LD>& c) {
-  constexpr LD h = 2e-3L;
-  Eigen::Matrix<LD, Op::rows, Op::cols> j;
-  for (int k = 0; k < Op::cols; ++k) {
-    const auto at = [&](LD s) {
-      Vec<LD, Op::cols> d = Vec<LD, Op::cols>::Zero();
-      d(k) = s * h;
-      return Vec<LD, Op::rows>(Op::f(c, d));
-    };
-    j.col(k) = (-at(-3) + 9.0L * at(-2) - 45.0L * at(-1) + 45.0L * at(1) - 9.0L * at(2) + at(3)) / (60.0L * h);
-  }
-  return j;
+  return test::central_difference<Op::rows, Op::cols>([&](const Vec<LD, Op::cols>& d) { return Op::f(c, d); });
 }
 
 template <class A, class B>
@@ -442,7 +420,7 @@ void check_central_differences(LD bound) {
     for (int i = 0; i < n; ++i) {
       const Case<T> c = make_case<T>(rng, set);
       if (!Op::fd_safe(c)) continue;
-      err.update(scaled_error(Op::analytic(c), central_difference<Op>(c.template cast<LD>()), eps<T>()));
+      err.add(scaled_error(Op::analytic(c), central_difference<Op>(c.template cast<LD>()), ld_eps<T>()));
     }
     err.print();
     EXPECT_LE(err.value, bound) << Op::name << ", " << set_name(set);
@@ -471,7 +449,7 @@ void check_jet(LD bound) {
     MaxError err{std::string(Op::name) + " vs Jet, " + set_name(set) + " double"};
     for (int i = 0; i < 2000; ++i) {
       const Case<double> c = make_case<double>(rng, set);
-      err.update(scaled_error(Op::analytic(c), jet_jacobian<Op>(c), eps<double>()));
+      err.add(scaled_error(Op::analytic(c), jet_jacobian<Op>(c), ld_eps<double>()));
     }
     err.print();
     EXPECT_LE(err.value, bound) << Op::name << ", " << set_name(set);
@@ -527,12 +505,12 @@ TYPED_TEST(CoeffsJacobians, MinusIsThePseudoInverseOfPlus) {
     const Quaternion<T> q = test::random_quaternion<T>(rng);
     const Eigen::Matrix<T, 3, 3> mp = right_minus_coeffs_jacobian(q) * right_plus_coeffs_jacobian(q);
     const Eigen::Matrix<T, 3, 3> lp = left_minus_coeffs_jacobian(q) * left_plus_coeffs_jacobian(q);
-    right.update((mp - Eigen::Matrix<T, 3, 3>::Identity()).template cast<LD>().cwiseAbs().maxCoeff() / eps<T>());
-    left.update((lp - Eigen::Matrix<T, 3, 3>::Identity()).template cast<LD>().cwiseAbs().maxCoeff() / eps<T>());
+    right.add((mp - Eigen::Matrix<T, 3, 3>::Identity()).template cast<LD>().cwiseAbs().maxCoeff() / ld_eps<T>());
+    left.add((lp - Eigen::Matrix<T, 3, 3>::Identity()).template cast<LD>().cwiseAbs().maxCoeff() / ld_eps<T>());
     const Eigen::Matrix<T, 4, 4> pm = right_plus_coeffs_jacobian(q) * right_minus_coeffs_jacobian(q);
     const Eigen::Matrix<T, 4, 1> c = q.coeffs();
     const Eigen::Matrix<T, 4, 4> proj = Eigen::Matrix<T, 4, 4>::Identity() - c * c.transpose() / q.squared_norm();
-    projector.update((pm - proj).template cast<LD>().cwiseAbs().maxCoeff() / eps<T>());
+    projector.add((pm - proj).template cast<LD>().cwiseAbs().maxCoeff() / ld_eps<T>());
   }
   right.print();
   left.print();

@@ -7,7 +7,7 @@
 // rounding (reference_error<T>(k): k for long double, 0 otherwise).
 // Error bounds use u = ε/2 and γₙ = n u: a sum of n products is within γₙ Σ|terms| of exact.
 //
-// The analytic oracle: the coning attitude q(t) of tests/coning_oracle.hpp, whose derivative is
+// The analytic oracle: the coning attitude q(t) of tests/support/coning_oracle.hpp, whose derivative is
 // known in closed form, q̇ = [0, 0, −bΩ sin Ωt, bΩ cos Ωt], and is checked against a central
 // finite difference of q(t) in long double.
 #include <gtest/gtest.h>

@@ -27,6 +27,8 @@
 
 #include <Eigen/Core>
 
+#include "error_in_eps.hpp"
+#include "finite_differences.hpp"
 #include "hamilton/exponential.hpp"
 #include "hamilton/perturbation.hpp"
 #include "hamilton/rotation.hpp"
@@ -40,6 +42,9 @@ namespace hamilton {
 namespace {
 
 using test::make_rng;
+using MaxError = test::MaxErrorInEps;
+using test::kPiLD;
+using test::ld_eps;
 using test::scalar_name;
 using test::seed_trace;
 using test::tol;
@@ -50,26 +55,9 @@ template <class T>
 using M3 = Eigen::Matrix<T, 3, 3>;
 
 template <class T>
-constexpr LD eps() {
-  return static_cast<LD>(std::numeric_limits<T>::epsilon());
-}
-
-/// Running maximum of an error in units of ε, printed at the end of the test.
-struct MaxError {
-  std::string what;
-  LD value = 0;
-  void update(LD e) {
-    if (e > value || std::isnan(e)) value = e;
-  }
-  void print() const { std::printf("[ max err ] %-56s %8.3f eps\n", what.c_str(), static_cast<double>(value)); }
-};
-
-template <class T>
 std::string label(const char* what) {
   return std::string(what) + " " + scalar_name<T>();
 }
-
-const LD kPi = 3.141592653589793238462643383279502884L;
 
 /// A rotation vector of length θ about a uniformly random axis, built in long double.
 template <class Rng>
@@ -89,13 +77,13 @@ std::vector<AngleSet> angle_sets(Rng& rng, int n) {
   std::vector<AngleSet> sets = {
       {"uniform", {}}, {"tiny", {}}, {"series_limit", {}}, {"near_pi", {}}, {"beyond_pi", {}}};
   for (int i = 0; i < n; ++i) {
-    sets[0].phi.push_back(random_rotation_vector(rng, static_cast<LD>(u(rng)) * kPi));
+    sets[0].phi.push_back(random_rotation_vector(rng, static_cast<LD>(u(rng)) * kPiLD));
     const LD tiny = (i % 16 == 0) ? 0.0L : std::pow(10.0L, static_cast<LD>(-14.0 + 6.0 * u(rng)));
     sets[1].phi.push_back(random_rotation_vector(rng, tiny));
     sets[2].phi.push_back(random_rotation_vector(rng, 0.98L + 0.04L * static_cast<LD>(u(rng))));
     const LD d = std::pow(10.0L, static_cast<LD>(-12.0 + 6.0 * u(rng)));
-    sets[3].phi.push_back(random_rotation_vector(rng, (i % 2 == 0) ? kPi - d : kPi + d));
-    sets[4].phi.push_back(random_rotation_vector(rng, kPi + static_cast<LD>(u(rng)) * (kPi - 1e-3L)));
+    sets[3].phi.push_back(random_rotation_vector(rng, (i % 2 == 0) ? kPiLD - d : kPiLD + d));
+    sets[4].phi.push_back(random_rotation_vector(rng, kPiLD + static_cast<LD>(u(rng)) * (kPiLD - 1e-3L)));
   }
   return sets;
 }
@@ -118,24 +106,13 @@ V3<T> unwrapped_log(const Quaternion<T>& q) {
   return T(2) * log(q).vec();
 }
 
-/// ∂f/∂δ at δ = 0 by the 6th-order central difference with step h, in long double:
-/// f'(0) ≈ (−f(−3h) + 9f(−2h) − 45f(−h) + 45f(h) − 9f(2h) + f(3h)) / (60h).
+/// ∂f/∂δ at δ = 0 (test::central_difference: 6th order, long double), through one
+/// std::function so that it is instantiated once for all the lambdas below.
 M3<LD> central_difference(const std::function<V3<LD>(const V3<LD>&)>& f, LD h) {
-  M3<LD> j;
-  for (int c = 0; c < 3; ++c) {
-    const auto at = [&](LD s) {
-      V3<LD> d = V3<LD>::Zero();
-      d(c) = s * h;
-      return f(d);
-    };
-    j.col(c) = (-at(-3) + 9.0L * at(-2) - 45.0L * at(-1) + 45.0L * at(1) - 9.0L * at(2) + at(3)) / (60.0L * h);
-  }
-  return j;
+  return test::central_difference<3, 3>(f, h);
 }
 
-/// Step of the central differences: balances the truncation (h⁶) against the rounding of long
-/// double (ε_ld/h); measured best around 2e-3 for these functions.
-constexpr LD kStep = 2e-3L;
+constexpr LD kStep = test::kCentralDifferenceStep;
 
 template <class T>
 class Perturbation : public ::testing::Test {};
@@ -157,15 +134,15 @@ TYPED_TEST(Perturbation, MinusUndoesPlusRightAndLeft) {
     const Quaternion<T> q = test::random_unit_quaternion<T>(rng);
     // |δ| up to π − 1e-3: beyond that the canonical sign of the result may flip (|δ| = π is
     // both δ and −δ); the error near π is the atan's, which is well conditioned.
-    const V3<T> d = random_rotation_vector(rng, static_cast<LD>(u(rng)) * (kPi - 1e-3L)).template cast<T>();
-    right.update(max_diff(right_minus(right_plus(q, d), q), d) / eps<T>());
-    left.update(max_diff(left_minus(left_plus(q, d), q), d) / eps<T>());
+    const V3<T> d = random_rotation_vector(rng, static_cast<LD>(u(rng)) * (kPiLD - 1e-3L)).template cast<T>();
+    right.add(max_diff(right_minus(right_plus(q, d), q), d) / ld_eps<T>());
+    left.add(max_diff(left_minus(left_plus(q, d), q), d) / ld_eps<T>());
     const V3<T> s =
         random_rotation_vector(rng, std::pow(10.0L, static_cast<LD>(-20.0 + 12.0 * u(rng)))).template cast<T>();
-    tiny.update(max_diff(right_minus(right_plus(q, s), q), s) / eps<T>());
+    tiny.add(max_diff(right_minus(right_plus(q, s), q), s) / ld_eps<T>());
     if (s.norm() > T(0)) {
       const Quaternion<T> one;
-      tiny_identity.update(max_diff(right_minus(right_plus(one, s), one), s) / (static_cast<LD>(s.norm()) * eps<T>()));
+      tiny_identity.add(max_diff(right_minus(right_plus(one, s), one), s) / (static_cast<LD>(s.norm()) * ld_eps<T>()));
     }
   }
   right.print();
@@ -196,18 +173,18 @@ TYPED_TEST(Perturbation, MinusIsShortestPathAndSignFree) {
     const V3<T> d = right_minus(q, p);
     const V3<T> e = left_minus(q, p);
     // |d| ≤ π up to the rounding of the angle (2 atan(...) rounds to within 2ε of π).
-    ASSERT_LE(static_cast<LD>(d.norm()), kPi * (1 + 4 * eps<T>()));
-    ASSERT_LE(static_cast<LD>(e.norm()), kPi * (1 + 4 * eps<T>()));
+    ASSERT_LE(static_cast<LD>(d.norm()), kPiLD * (1 + 4 * ld_eps<T>()));
+    ASSERT_LE(static_cast<LD>(e.norm()), kPiLD * (1 + 4 * ld_eps<T>()));
     // q and −q (and p and −p) give the same δ: the sign is taken before the log. Bitwise: the
     // product changes sign exactly and to_rotation_vector folds the sign of w into f.
     EXPECT_EQ(right_minus(Quaternion<T>(-q), p), d);
     EXPECT_EQ(right_minus(q, Quaternion<T>(-p)), d);
     EXPECT_EQ(left_minus(Quaternion<T>(-q), p), e);
     // p ⊕ (q ⊖ p) is q's rotation (Ceres' invariant Plus(x, Minus(y, x)) = y).
-    EXPECT_LE(static_cast<LD>(angular_distance(right_plus(p, d), q)), 16 * eps<T>());
-    EXPECT_LE(static_cast<LD>(angular_distance(left_plus(p, e), q)), 16 * eps<T>());
+    EXPECT_LE(static_cast<LD>(angular_distance(right_plus(p, d), q)), 16 * ld_eps<T>());
+    EXPECT_LE(static_cast<LD>(angular_distance(left_plus(p, e), q)), 16 * ld_eps<T>());
     // Left and right differences are related by the adjoint: q ⊖_L p = R(p) (q ⊖_R p).
-    EXPECT_LE(max_diff(rotate(p, d), e), 16 * eps<T>() * kPi);
+    EXPECT_LE(max_diff(rotate(p, d), e), 16 * ld_eps<T>() * kPiLD);
   }
 }
 
@@ -221,7 +198,7 @@ TYPED_TEST(Perturbation, PlusAtZeroIsTheIdentityMap) {
     EXPECT_EQ(right_plus(q, V3<T>::Zero()), q);
     EXPECT_EQ(left_plus(q, V3<T>::Zero()), q);
     // q* ⊗ q rounds its vector part (4 products that cancel) to ≤ 2ε, doubled by Log: ≤ 4ε.
-    EXPECT_LE(max_diff(right_minus(q, q), V3<T>::Zero()), 4 * eps<T>());
+    EXPECT_LE(max_diff(right_minus(q, q), V3<T>::Zero()), 4 * ld_eps<T>());
   }
 }
 
@@ -236,18 +213,18 @@ TYPED_TEST(Perturbation, BadInput) {
   EXPECT_TRUE(left_minus(q, zero).array().isNaN().all());
   // Non-unit: ⊕ scales by |q|, ⊖ is scale-free.
   const V3<T> d(T(0.1), T(-0.2), T(0.3));
-  EXPECT_LE(max_diff(right_minus(right_plus(q, d) * T(3), q * T(0.5)), d), 16 * eps<T>());
+  EXPECT_LE(max_diff(right_minus(right_plus(q, d) * T(3), q * T(0.5)), d), 16 * ld_eps<T>());
   // NaN propagates.
   EXPECT_TRUE(right_plus(q, V3<T>(nan, T(0), T(0))).coeffs().array().isNaN().all());
   EXPECT_TRUE(right_minus(Quaternion<T>(nan, T(0), T(0), T(0)), q).array().isNaN().all());
   EXPECT_TRUE(right_jacobian(V3<T>(nan, T(0), T(0))).array().isNaN().any());
   EXPECT_TRUE(right_jacobian_inverse(V3<T>(nan, T(0), T(0))).array().isNaN().any());
   // J_r⁻¹ at exactly 2π (in T): the singularity shows as non-finite or huge entries.
-  const M3<T> at_2pi = right_jacobian_inverse(V3<T>(T(2 * kPi), T(0), T(0)));
+  const M3<T> at_2pi = right_jacobian_inverse(V3<T>(T(2 * kPiLD), T(0), T(0)));
   EXPECT_TRUE(!at_2pi.allFinite() ||
               at_2pi.cwiseAbs().maxCoeff() > T(1) / (T(1000) * std::numeric_limits<T>::epsilon()));
   // J_r itself is finite everywhere, and singular at 2π (det = 2(1 − cos θ)/θ²).
-  EXPECT_TRUE(right_jacobian(V3<T>(T(2 * kPi), T(0), T(0))).allFinite());
+  EXPECT_TRUE(right_jacobian(V3<T>(T(2 * kPiLD), T(0), T(0))).allFinite());
 }
 
 // --- Coefficients: series against closed forms (long double) ------------------------------------
@@ -264,15 +241,15 @@ TEST(ExpJacobianTerms, SeriesAgreeWithClosedFormsAndAreContinuous) {
     // Above θ² = 1 the polynomials are truncated beyond their accuracy: compare only below 1.
     if (x <= 1.0L) {
       // The closed forms cancel: relative error ≈ 6ε/θ² (b) and 12ε/θ² (c); divided out here.
-      b_err.update(std::abs(detail::exp_jacobian_b_series(x) - b_closed) / b_closed / eps<LD>() * x / 6);
-      c_err.update(std::abs(detail::exp_jacobian_c_series(x) - c_closed) / c_closed / eps<LD>() * x / 12);
+      b_err.add(std::abs(detail::exp_jacobian_b_series(x) - b_closed) / b_closed / ld_eps<LD>() * x / 6);
+      c_err.add(std::abs(detail::exp_jacobian_c_series(x) - c_closed) / c_closed / ld_eps<LD>() * x / 12);
     }
   }
   const LD below = std::nextafter(1.0L, 0.0L), above = std::nextafter(1.0L, 2.0L);
   const auto b_lo = detail::exp_jacobian_terms(below).b, b_hi = detail::exp_jacobian_terms(above).b;
   const auto c_lo = detail::exp_jacobian_inverse_term(below), c_hi = detail::exp_jacobian_inverse_term(above);
-  jump.update(std::abs(b_lo - b_hi) / b_lo / eps<LD>());
-  jump.update(std::abs(c_lo - c_hi) / c_lo / eps<LD>());
+  jump.add(std::abs(b_lo - b_hi) / b_lo / ld_eps<LD>());
+  jump.add(std::abs(c_lo - c_hi) / c_lo / ld_eps<LD>());
   b_err.print();
   c_err.print();
   jump.print();
@@ -301,14 +278,14 @@ void check_against_long_double() {
     for (const auto& p : set.phi) {
       const V3<T> phi = p.cast<T>();
       const V3<LD> phi_ld = phi.template cast<LD>();
-      jr.update(max_diff(right_jacobian(phi), right_jacobian(phi_ld)) / eps<T>());
+      jr.add(max_diff(right_jacobian(phi), right_jacobian(phi_ld)) / ld_eps<T>());
       const M3<LD> ref = right_jacobian_inverse(phi_ld);
       // Past π the error is divided by the condition number 1 + θ/(2π − θ): J_r⁻¹ has a pole at
       // 2π, so the rounding of θ itself (≥ ½ε relative, from the norm of φ) moves the result by
       // that factor; no evaluation in T can do better. Below π the factor is at most 2.
       const LD theta = phi_ld.norm();
-      const LD kappa = theta > kPi ? 1 + theta / (2 * kPi - theta) : 1;
-      jri.update(max_diff(right_jacobian_inverse(phi), ref) / (max_abs(ref) * kappa * eps<T>()));
+      const LD kappa = theta > kPiLD ? 1 + theta / (2 * kPiLD - theta) : 1;
+      jri.add(max_diff(right_jacobian_inverse(phi), ref) / (max_abs(ref) * kappa * ld_eps<T>()));
     }
     jr.print();
     jri.print();
@@ -350,13 +327,13 @@ void check_against_central_differences(LD bound_jac, LD bound_inverse) {
       // J_r⁻¹: the unwrapped Log of Exp(x) ⊕ ε (continuous through π, so valid up to 2π).
       const M3<LD> fd_ri = central_difference([&](const V3<LD>& d) { return unwrapped_log(right_plus(qx, d)); }, kStep);
       const M3<LD> fd_li = central_difference([&](const V3<LD>& d) { return unwrapped_log(left_plus(qx, d)); }, kStep);
-      jr.update(max_diff(right_jacobian(phi), fd_r) / eps<T>());
-      jl.update(max_diff(left_jacobian(phi), fd_l) / eps<T>());
+      jr.add(max_diff(right_jacobian(phi), fd_r) / ld_eps<T>());
+      jl.add(max_diff(left_jacobian(phi), fd_l) / ld_eps<T>());
       // The inverses only where the differences are accurate: their truncation error grows like
       // (h/(2π − θ))⁶ near the pole at 2π, so θ ≤ 2π − 2 here (the Jet test covers the rest).
-      if (2 * kPi - x.norm() < 2) continue;
-      jri.update(max_diff(right_jacobian_inverse(phi), fd_ri) / (max_abs(fd_ri) * eps<T>()));
-      jli.update(max_diff(left_jacobian_inverse(phi), fd_li) / (max_abs(fd_li) * eps<T>()));
+      if (2 * kPiLD - x.norm() < 2) continue;
+      jri.add(max_diff(right_jacobian_inverse(phi), fd_ri) / (max_abs(fd_ri) * ld_eps<T>()));
+      jli.add(max_diff(left_jacobian_inverse(phi), fd_li) / (max_abs(fd_li) * ld_eps<T>()));
     }
     jr.print();
     jl.print();
@@ -414,10 +391,10 @@ TEST(PerturbationDerivatives, DoubleAgainstJetAutodiff) {
           jet_jacobian([&](const V3<J3>& d) { return left_minus(from_rotation_vector(V3<J3>(x + d)), qx); });
       const M3<double> a_ri = jet_jacobian([&](const V3<J3>& d) { return unwrapped_log(right_plus(qx, d)); });
       const M3<double> a_li = jet_jacobian([&](const V3<J3>& d) { return unwrapped_log(left_plus(qx, d)); });
-      jr.update(max_diff(right_jacobian(phi), a_r) / eps<double>());
-      jl.update(max_diff(left_jacobian(phi), a_l) / eps<double>());
-      jri.update(max_diff(right_jacobian_inverse(phi), a_ri) / (max_abs(a_ri) * eps<double>()));
-      jli.update(max_diff(left_jacobian_inverse(phi), a_li) / (max_abs(a_li) * eps<double>()));
+      jr.add(max_diff(right_jacobian(phi), a_r) / ld_eps<double>());
+      jl.add(max_diff(left_jacobian(phi), a_l) / ld_eps<double>());
+      jri.add(max_diff(right_jacobian_inverse(phi), a_ri) / (max_abs(a_ri) * ld_eps<double>()));
+      jli.add(max_diff(left_jacobian_inverse(phi), a_li) / (max_abs(a_li) * ld_eps<double>()));
     }
     jr.print();
     jl.print();
@@ -481,9 +458,9 @@ TYPED_TEST(Perturbation, JacobianTimesInverseIsIdentity) {
       const V3<T> phi = p.cast<T>();
       const M3<T> inv = right_jacobian_inverse(phi);
       const M3<T> prod = right_jacobian(phi) * inv;
-      err.update(max_diff(prod, M3<T>::Identity()) / (max_abs(inv) * eps<T>()));
+      err.add(max_diff(prod, M3<T>::Identity()) / (max_abs(inv) * ld_eps<T>()));
       const M3<T> prod_l = left_jacobian_inverse(phi) * left_jacobian(phi);
-      err.update(max_diff(prod_l, M3<T>::Identity()) / (max_abs(inv) * eps<T>()));
+      err.add(max_diff(prod_l, M3<T>::Identity()) / (max_abs(inv) * ld_eps<T>()));
     }
     err.print();
     // Each entry of the product sums 3 terms of size ≤ |J_r⁻¹| with the few-ε errors of both
@@ -502,7 +479,7 @@ TYPED_TEST(Perturbation, FirstOrderExpansionHasSecondOrderRemainder) {
   LD worst_ratio = 0, worst_ratio_inverse = 0;
   LD min_order = 10, max_order = 0;
   for (int i = 0; i < 5000; ++i) {
-    const V3<T> phi = random_rotation_vector(rng, static_cast<LD>(u(rng)) * (kPi - 0.1L)).template cast<T>();
+    const V3<T> phi = random_rotation_vector(rng, static_cast<LD>(u(rng)) * (kPiLD - 0.1L)).template cast<T>();
     const V3<T> n = test::random_unit_vector<T>(rng);
     const auto remainder = [&](LD step) {
       const V3<T> d = (n.template cast<LD>() * step).template cast<T>();

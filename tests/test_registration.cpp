@@ -6,19 +6,6 @@
 // Error measures: rotation error = angular_distance(q, q_ref) in rad, divided by ε of T;
 // translation error relative to the RMS spread of the target plus its centroid's norm.
 
-// Eigen::umeyama<float> trips g++ 12's -Warray-bounds at -O3 (a false positive inside
-// Umeyama.h: a fixed 3-vector assigned into a dynamic block takes a guarded 4-wide load). The
-// diagnostic is decided at the template's definition, so this include comes first, GCC only.
-#include <Eigen/Core>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Warray-bounds"
-#endif
-#include <Eigen/Geometry>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -30,11 +17,11 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include "hamilton/registration.hpp"
-#include "test_rotation_support.hpp"
+#include "registration_support.hpp"
+#include "rotation_support.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -42,71 +29,24 @@ namespace {
 using namespace hamilton;
 using hamilton::test::eps;
 using hamilton::test::tol;
-using Real = long double;
-template <class T>
-using Points = Eigen::Matrix<T, 3, Eigen::Dynamic>;
+using test::Points;
+using test::Real;
 
 template <class T>
 class Registration : public ::testing::Test {};
 TYPED_TEST_SUITE(Registration, test::ScalarTypes, test::ScalarNames);
 
-template <class T>
-void print_max(const char* what, double value_eps) {
-  std::printf("[ max err ] %s %s: %.3g eps\n", what, test::scalar_name<T>(), value_eps);
-}
+using test::print_max;
 
-/// n points uniform in a box of half-widths (1, 1, 1) · spread around `center`, rounded to T.
-template <class T, class Rng>
-Points<T> random_cloud(Rng& rng, Eigen::Index n, double spread = 1.0, Eigen::Vector3d center = Eigen::Vector3d::Zero()) {
-  Points<T> p(3, n);
-  for (Eigen::Index i = 0; i < n; ++i) p.col(i) = (center + test::random_vector<double>(rng, spread)).template cast<T>();
-  return p;
-}
-
-/// n points in a random plane through `center` (exactly coplanar in long double, then rounded).
-template <class T, class Rng>
-Points<T> coplanar_cloud(Rng& rng, Eigen::Index n) {
-  const Quaternion<Real> q = test::random_unit_quaternion<Real>(rng);
-  const Eigen::Matrix<Real, 3, 3> R = to_rotation_matrix(q);
-  Points<T> p(3, n);
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Eigen::Matrix<Real, 3, 1> x(static_cast<Real>(u(rng)), static_cast<Real>(u(rng)), 0.0L);
-    p.col(i) = (R * x).template cast<T>();
-  }
-  return p;
-}
-
-/// target = s R(q) source + t, computed in long double and rounded to T.
-template <class T>
-Points<T> transform_exact(const Points<T>& src, const Quaternion<T>& q, const Eigen::Matrix<T, 3, 1>& t, T s = T(1)) {
-  const Eigen::Matrix<Real, 3, 3> R = to_rotation_matrix(q.template cast<Real>().normalized());
-  const Eigen::Matrix<Real, 3, 1> tl = t.template cast<Real>();
-  const Points<Real> out = (static_cast<Real>(s) * R * src.template cast<Real>()).colwise() + tl;
-  return out.template cast<T>();
-}
-
-/// The optimum on the T-rounded data in long double: Horn's N in long double, Eigen's
-/// SelfAdjointEigenSolver (an independent algorithm from ours).
-template <class T>
-Quaternion<Real> reference_rotation(const Points<T>& a, const Points<T>& b) {
-  const Points<Real> al = a.template cast<Real>(), bl = b.template cast<Real>();
-  const Eigen::Matrix<Real, 3, 1> ca = al.rowwise().mean(), cb = bl.rowwise().mean();
-  const Eigen::Matrix<Real, 3, 3> S = (al.colwise() - ca) * (bl.colwise() - cb).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<Real, 4, 4>> es(detail::horn_matrix(S));
-  const Eigen::Matrix<Real, 4, 1> v = es.eigenvectors().col(3);
-  return canonical(Quaternion<Real>(v(0), v(1), v(2), v(3)));
-}
+using test::coplanar_cloud;
+using test::random_cloud;
+using test::reference_rotation;
+using test::transform_exact;
 
 /// (λ₁ − λ₂)/‖N‖_F of Horn's N in long double.
 template <class T>
 Real reference_gap(const Points<T>& a, const Points<T>& b) {
-  const Points<Real> al = a.template cast<Real>(), bl = b.template cast<Real>();
-  const Eigen::Matrix<Real, 3, 1> ca = al.rowwise().mean(), cb = bl.rowwise().mean();
-  const Eigen::Matrix<Real, 3, 3> S = (al.colwise() - ca) * (bl.colwise() - cb).transpose();
-  const Eigen::Matrix<Real, 4, 4> N = detail::horn_matrix(S);
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<Real, 4, 4>> es(N);
-  return (es.eigenvalues()(3) - es.eigenvalues()(2)) / N.norm();
+  return test::reference_registration_gap(a, b);
 }
 
 template <class T>
@@ -132,11 +72,7 @@ TYPED_TEST(Registration, Adjugate4IsTheAdjugate) {
 /// Random symmetric 4×4 with eigenvalues (λ, λ − gap, …) in a random basis, built in long double.
 template <class T, class Rng>
 Eigen::Matrix<T, 4, 4> symmetric_with_gap(Rng& rng, Real gap, Eigen::Matrix<Real, 4, 1>* v1) {
-  Eigen::Matrix<Real, 4, 4> g;
-  std::normal_distribution<double> n(0, 1);
-  for (int i = 0; i < 16; ++i) g(i) = static_cast<Real>(n(rng));
-  const Eigen::HouseholderQR<Eigen::Matrix<Real, 4, 4>> qr(g);
-  const Eigen::Matrix<Real, 4, 4> Q = qr.householderQ();
+  const Eigen::Matrix<Real, 4, 4> Q = test::random_orthogonal4(rng);  // Haar on SO(4)
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   Eigen::Matrix<Real, 4, 1> d(1.0L, 1.0L - gap, static_cast<Real>(u(rng)) * (1.0L - gap), static_cast<Real>(u(rng)));
   d(3) = std::min(d(3), 1.0L - gap);
@@ -156,9 +92,13 @@ TYPED_TEST(Registration, DominantEigenBothMethodsAgainstLongDouble) {
     const Real gap = std::pow(10.0L, -3.0L * static_cast<Real>(c % 100) / 99.0L);
     Eigen::Matrix<Real, 4, 1> v;
     const Eigen::Matrix<T, 4, 4> K = symmetric_with_gap<T>(rng, gap, &v);
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix<Real, 4, 4>> es(K.template cast<Real>());
-    const Eigen::Matrix<Real, 4, 1> ref = es.eigenvectors().col(3);
-    const Real rgap = es.eigenvalues()(3) - es.eigenvalues()(2);
+    const test::Eigen4Reference es = test::eigen4_reference(K.template cast<Real>());
+    // The referee checks itself: its residual must stay below the scalars under test's own
+    // rounding (measured ≤ 5.1e-17 ≈ 470 ε_ld, an outlier to be understood; typically ~90 ε_ld):
+    // ε_double / 2 keeps it below the ≥ 1 ε errors measured here in float and double.
+    ASSERT_LE(es.residual, static_cast<Real>(eps<double>()) / 2);
+    const Eigen::Matrix<Real, 4, 1> ref = es.vectors.col(3);
+    const Real rgap = es.values(3) - es.values(2);
     const auto e = detail::dominant_eigen4<T>(K);
     const auto j = detail::dominant_eigen4<T>(K, std::numeric_limits<T>::infinity(), true);
     // Eigenvector error × gap / ‖K‖: the condition-free part (perturbation theory: ε ‖K‖ / gap).
@@ -173,13 +113,13 @@ TYPED_TEST(Registration, DominantEigenBothMethodsAgainstLongDouble) {
       worst_poly = std::max(worst_poly, err(e.vector));
     }
     worst_jacobi = std::max(worst_jacobi, err(j.vector));
-    worst_value = std::max(worst_value, static_cast<double>(std::abs(static_cast<Real>(e.value) - es.eigenvalues()(3)) /
+    worst_value = std::max(worst_value, static_cast<double>(std::abs(static_cast<Real>(e.value) - es.values(3)) /
                                                           static_cast<Real>(eps<T>())));
     // λ₂ (only used for the reported gap): when λ₂ ≈ λ₃ ≈ λ₄ the deflated cubic has a near-
     // triple root, which Newton reaches only to ~ε^{1/3} ‖K‖ (‖K‖ = O(1) here); measured ≤ 3.4
     // ε^{1/3} in double. For float the cubic runs in double (symmetric_eigen4.hpp): measured
     // ≤ 5e-4 = 0.1 ε_float^{1/3} over this set (it was 12 ε^{1/3} in float).
-    EXPECT_NEAR(static_cast<double>(e.second), static_cast<double>(es.eigenvalues()(2)), 8 * std::cbrt(static_cast<double>(eps<T>())));
+    EXPECT_NEAR(static_cast<double>(e.second), static_cast<double>(es.values(2)), 8 * std::cbrt(static_cast<double>(eps<T>())));
   }
   print_max<T>("dominant eigenvector (polynomial path), sin(angle) x gap", worst_poly);
   print_max<T>("dominant eigenvector (Jacobi), sin(angle) x gap", worst_jacobi);
@@ -283,7 +223,7 @@ TYPED_TEST(Registration, NoisyMatchesUmeyamaAndLongDouble) {
     const auto r = register_points(a, b);
     ASSERT_TRUE(r.ok());
     const Quaternion<Real> ref = reference_rotation(a, b);
-    const Eigen::Matrix<T, 4, 4> U = Eigen::umeyama(a, b, false);
+    const Eigen::Matrix<T, 4, 4> U = test::umeyama_transform(a, b, false);
     const Quaternion<Real> qu = from_rotation_matrix(Eigen::Matrix<T, 3, 3>(U.template topLeftCorner<3, 3>())).template cast<Real>();
     const double e_ref = static_cast<double>(rotation_error(r.rotation, ref) / eps<T>());
     const double e_um = static_cast<double>(angular_distance(r.rotation.template cast<Real>(), qu) / static_cast<Real>(eps<T>()));
@@ -298,7 +238,7 @@ TYPED_TEST(Registration, NoisyMatchesUmeyamaAndLongDouble) {
     // Scale against umeyama's with_scaling.
     const auto rs = register_points_with_scale(a, b);
     ASSERT_TRUE(rs.ok());
-    const Eigen::Matrix<T, 4, 4> Us = Eigen::umeyama(a, b, true);
+    const Eigen::Matrix<T, 4, 4> Us = test::umeyama_transform(a, b, true);
     const T su = Us.template topLeftCorner<3, 3>().col(0).norm();
     worst_scale = std::max(worst_scale, static_cast<double>(std::abs(rs.scale - su) / su / eps<T>()));
     EXPECT_LE(static_cast<double>(rotation_error(rs.rotation, ref) / eps<T>()), 64.0);  // same rotation as the rigid fit
@@ -312,8 +252,9 @@ TYPED_TEST(Registration, NoisyMatchesUmeyamaAndLongDouble) {
   EXPECT_LE(worst_ref, 64.0);
   EXPECT_LE(worst_umeyama, 128.0);
   EXPECT_LE(worst_scale, 128.0);
-  // rms from the closed form when the residual is not tiny: relative error ε Σ|b'|²/E ≤ 1e3 here.
-  EXPECT_LE(worst_rms, 4096.0);
+  // rms is summed from the residuals (registration.hpp): a few ε of (rms + coordinates), and the
+  // coordinates here are ≤ ~10 × rms: measured ≤ 43 ε (long double), ≤ 4 ε (float); 256.
+  EXPECT_LE(worst_rms, 256.0);
 }
 
 TYPED_TEST(Registration, ScaleIsRecoveredExactly) {
@@ -391,8 +332,8 @@ TYPED_TEST(Registration, WeightsActLikeRepetition) {
     // Same sums up to summation order: a few ε / gap.
     EXPECT_LE(static_cast<double>(angular_distance(rw.rotation, rr.rotation)), 64 * static_cast<double>(eps<T>()));
     EXPECT_LE(static_cast<double>((rw.translation - rr.translation).norm()), 64 * static_cast<double>(eps<T>()));
-    // rms from the closed form Σw|b'|² − 2λ₁ + Σw|a'|²: relative error ε Σw|b'|²/E, ≤ ~400 ε for
-    // these sets (as in NoisyMatchesUmeyamaAndLongDouble).
+    // rms from the residuals, summed in a different order and at a rotation a few ε/gap apart:
+    // a few ε of (rms + coordinates); coordinates ≤ ~20 rms here, so well inside 1024 ε.
     // (compared in T: rounded to double, long double's 1024 ε would be below double's resolution)
     using std::abs;
     EXPECT_LE(abs(rw.rms - rr.rms), T(1024) * eps<T>() * rr.rms) << rw.rms << " vs " << rr.rms;

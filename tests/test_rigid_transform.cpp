@@ -28,12 +28,13 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include "hamilton/rigid_transform.hpp"
 #include "hamilton/rigid_transform_map.hpp"
 #include "hamilton/se3_exponential.hpp"
+#include "eigen_reference.hpp"
 #include "test_support.hpp"
+#include "transform_support.hpp"
 
 #if HAMILTON_HAVE_CERES_JET
 #include <ceres/jet.h>
@@ -50,20 +51,11 @@
 namespace hamilton {
 namespace {
 
+using test::random_transform;
 using test::tol;
 using Real = long double;
 using V3R = Eigen::Matrix<Real, 3, 1>;
 using M4R = Eigen::Matrix<Real, 4, 4>;
-
-template <class T>
-int cases() {
-  return std::is_same_v<T, long double> ? 5000 : 20000;
-}
-
-template <class T, class Rng>
-RigidTransform<T> random_transform(Rng& rng, double scale = 10.0) {
-  return RigidTransform<T>(test::random_unit_quaternion<T>(rng), test::random_vector<T>(rng, scale));
-}
 
 /// [R(q) t; 0 1] in long double by the entries of to_rotation_matrix (I + 2w[r]× + 2[r]×²), written
 /// out here rather than called: a float chain's norm drift (|q|² − 1 ≈ 6e-6 after 100 products)
@@ -133,7 +125,7 @@ TYPED_TEST(RigidTransformTyped, CompositionMatchesMatrixAndEigenIsometry) {
   auto rng = test::make_rng();
   SCOPED_TRACE(test::seed_trace());
   Real worst_r = 0, worst_t = 0, worst_eigen = 0, worst_point = 0, worst_dir = 0;
-  for (int i = 0; i < cases<T>(); ++i) {
+  for (int i = 0; i < test::transform_cases<T>(); ++i) {
     const auto a = random_transform<T>(rng), b = random_transform<T>(rng);
     const Vector3<T> p = test::random_vector<T>(rng, 10.0);
     const M4R ref = to_h_real(a) * to_h_real(b);
@@ -172,7 +164,7 @@ TYPED_TEST(RigidTransformTyped, InverseAndRelative) {
   auto rng = test::make_rng();
   SCOPED_TRACE(test::seed_trace());
   Real worst_inv = 0, worst_rel = 0, worst_pt = 0;
-  for (int i = 0; i < cases<T>(); ++i) {
+  for (int i = 0; i < test::transform_cases<T>(); ++i) {
     const auto a = random_transform<T>(rng), b = random_transform<T>(rng);
     const Vector3<T> p = test::random_vector<T>(rng, 10.0);
     const Real sa = a.translation().template cast<Real>().norm(), sb = b.translation().template cast<Real>().norm();
@@ -228,7 +220,7 @@ TYPED_TEST(RigidTransformTyped, HomogeneousAndEigenRoundTrips) {
   auto rng = test::make_rng();
   SCOPED_TRACE(test::seed_trace());
   Real worst = 0;
-  for (int i = 0; i < cases<T>(); ++i) {
+  for (int i = 0; i < test::transform_cases<T>(); ++i) {
     const auto a = random_transform<T>(rng);
     const auto b = from_homogeneous_matrix(to_homogeneous_matrix(a));
     EXPECT_GE(b.rotation().w(), T(0));  // canonical sign
@@ -383,7 +375,7 @@ M4R expm_reference(const Eigen::Matrix<Real, 6, 1>& xi) {
   X(2, 0) = -phi.y();
   X(2, 1) = phi.x();
   X.topRightCorner<3, 1>() = xi.head<3>();
-  return X.exp();
+  return test::eigen_matrix_exp(X);
 }
 
 /// The twist (ρ, φ) by coefficients.

@@ -18,25 +18,10 @@
 #include <random>
 #include <vector>
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-
-#include "hamilton/interop.hpp"
-#include "hamilton/rotation.hpp"
-#include "test_rotation_support.hpp"
-#include "test_support.hpp"
+#include "rotation_test_names.hpp"
 
 namespace hamilton {
 namespace {
-
-using test::eps;
-using test::MaxError;
-using test::Real;
-using test::tol;
-
-template <class T>
-using V3 = Eigen::Matrix<T, 3, 1>;
-using V3R = Eigen::Matrix<Real, 3, 1>;
 
 template <class T>
 class Rotation : public test::RotationSetsFixture<T> {};

@@ -12,25 +12,11 @@
 #include <random>
 #include <vector>
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-
-#include "hamilton/interop.hpp"
-#include "hamilton/rotation.hpp"
-#include "test_rotation_support.hpp"
-#include "test_support.hpp"
+#include "eigen_reference.hpp"
+#include "rotation_test_names.hpp"
 
 namespace hamilton {
 namespace {
-
-using test::eps;
-using test::MaxError;
-using test::Real;
-using test::tol;
-
-template <class T>
-using V3 = Eigen::Matrix<T, 3, 1>;
-using V3R = Eigen::Matrix<Real, 3, 1>;
 
 template <class T>
 class AxisAngleTest : public test::RotationSetsFixture<T> {};
@@ -333,7 +319,7 @@ TYPED_TEST(AxisAngleTest, FromTwoVectorsRandomDirections) {
       // Eigen's FromTwoVectors: w = s/2, q⃗ = (â × b̂)/s with s = √(2(1 + â·b̂)) and no final
       // normalisation, so the ≤ 2ε error of â·b̂ becomes ≤ ε/(1 + cos φ) in its components;
       // ours is within 8ε (above).
-      const Real ee = static_cast<Real>(test::max_abs_diff(q, from_eigen(Eigen::Quaternion<T>::FromTwoVectors(a, b))));
+      const Real ee = static_cast<Real>(test::max_abs_diff(q, from_eigen(test::eigen_from_two_vectors<T>(a, b))));
       eig.add(ee);
       ASSERT_LE(ee, static_cast<Real>(tol<T>(8)) + static_cast<Real>(tol<T>(2)) / (1 + std::cos(ref)));
     }

@@ -20,26 +20,12 @@
 #include <random>
 #include <vector>
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
-#include <Eigen/SVD>
+#include "eigen_reference.hpp"
 
-#include "hamilton/interop.hpp"
-#include "hamilton/rotation.hpp"
-#include "test_rotation_support.hpp"
-#include "test_support.hpp"
+#include "rotation_test_names.hpp"
 
 namespace hamilton {
 namespace {
-
-using test::eps;
-using test::MaxError;
-using test::Real;
-using test::tol;
-
-template <class T>
-using M3 = Eigen::Matrix<T, 3, 3>;
-using M3R = Eigen::Matrix<Real, 3, 3>;
 
 template <class T>
 class RotationMatrix : public test::RotationSetsFixture<T> {};
@@ -62,10 +48,7 @@ Real max_abs(const M3<T>& a, const M3R& b) {
 /// The nearest rotation to A in the Frobenius norm by SVD in long double: U diag(1, 1, det UVᵀ) Vᵀ.
 template <class T>
 M3R svd_nearest_rotation(const M3<T>& a) {
-  const Eigen::JacobiSVD<M3R> svd(a.template cast<Real>(), Eigen::ComputeFullU | Eigen::ComputeFullV);
-  M3R d = M3R::Identity();
-  d(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0 ? -1 : 1;
-  return svd.matrixU() * d * svd.matrixV().transpose();
+  return test::eigen_svd_nearest_rotation(a.template cast<Real>());
 }
 
 // --- quaternion → matrix -----------------------------------------------------------------------

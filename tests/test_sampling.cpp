@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "hamilton/sampling.hpp"
-#include "test_rotation_support.hpp"
+#include "rotation_support.hpp"
 #include "test_support.hpp"
 
 namespace hamilton {

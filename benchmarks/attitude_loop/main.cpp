@@ -1,6 +1,6 @@
 // attitude_loop: hamilton's benchmark runner for the 10 kHz quaternion loop (the lecture's
 // section 2.7.5). It simulates a 10 kHz IMU on a coning motion whose attitude is known in closed
-// form (docs/conventions.md, tests/coning_oracle.hpp), integrates the same precomputed gyro data
+// form (docs/conventions.md, tests/support/coning_oracle.hpp), integrates the same precomputed gyro data
 // with each method (methods.hpp) and measures the time per gyro sample and the error against the
 // analytic attitude; then it runs the exponential loop paced in real time at 10 kHz (paced.hpp).
 //

@@ -42,7 +42,7 @@ void print_usage(std::FILE* out) {
                "Columns: ns/update = thread CPU ns per 10 kHz gyro sample (median of the repeats), updates/s =\n"
                "samples per second, RTF = updates/s / 10 kHz; errors in rad against the analytic attitude;\n"
                "drift = growth of the error between whole cone periods, deg/h; theory = the exact coning drift\n"
-               "of the method (tests/coning_oracle.hpp); max norm err = max | |q| - 1 |.\n"
+               "of the method (tests/support/coning_oracle.hpp); max norm err = max | |q| - 1 |.\n"
                "The exit status is 0 whether or not the targets are met, 2 on bad options.\n",
                kDefaultSpinUs);
 }

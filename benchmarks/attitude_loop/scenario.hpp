@@ -1,5 +1,5 @@
 #pragma once
-// attitude_loop: the coning scenario (the analytic truth of tests/coning_oracle.hpp), the precomputed
+// attitude_loop: the coning scenario (the analytic truth of tests/support/coning_oracle.hpp), the precomputed
 // gyro inputs, and each method's theoretical drift.
 
 #include <cmath>

@@ -16,17 +16,40 @@
 // quaternions there, with an error that is also body-frame); Sola keeps its leading terms
 // (Θ = σ_g² dt I, Ω = σ_b² dt I, Sola 2017 §5.4.3). tests/test_attitude_filter.cpp pins it by quadrature.
 // Direction update: h = R(q)ᵀ r_n, H = [h]× (h(q ⊗ Exp(δθ)) ≈ h + [h]× δθ), Joseph form,
-// injection q ← right_plus(q, δθ), reset P ← G P Gᵀ with G = I − ½[δθ]× (Sola 2017, §6.1–6.3).
+// injection q ← right_plus(q, δθ̂), reset P ← G P Gᵀ with G = R(Exp(δθ̂))ᵀ = exp(−[δθ̂]×).
+//
+// The reset, derived. The update estimates δθ in the prior's tangent space with a model linear
+// in δθ (H evaluated at δθ = 0): posterior mean δθ̂, residual ε = δθ − δθ̂ with covariance P⁺.
+// Which attitude a residual ε denotes is a choice the linear model does not make:
+//   (a) q_true = q̂ ⊗ Exp(δθ̂ + ε): the new error δθ⁺ = Log(Exp(−δθ̂) ⊗ Exp(δθ̂ + ε)) has
+//       ∂δθ⁺/∂ε = J_r(δθ̂) = I − ½[δθ̂]× + O(|δθ̂|²), Sola's G (2017, §6.3, eq. 287).
+//   (b) q_true = q̂ ⊗ Exp(ε) ⊗ Exp(δθ̂): δθ⁺ = Log(Exp(−δθ̂) ⊗ Exp(ε) ⊗ Exp(δθ̂)) = R(Exp(δθ̂))ᵀ ε
+//       exactly (conjugation), so G = R(Exp(δθ̂))ᵀ, the rotation by the full −δθ̂.
+// Both agree with the update to its own (first) order, but only (b) keeps what the update could
+// not observe unobservable: a residual along H's null direction, ε = α u with u = R(q̂)ᵀ r_n
+// (for gravity: nav-up in body axes), is q̂ ⊗ Exp(α u) ⊗ Exp(δθ̂) = Exp_n(α r_n) ⊗ q̂⁺, the same
+// rotation about r_n at the new estimate, and G maps u to the new null direction R(q̂⁺)ᵀ r_n
+// exactly. (a) turns P's axes by only half of δθ̂ while the estimate turns by all of it: the
+// misalignment is a tilt–yaw cross-covariance ≈ ½|δθ̂| σ², which the next gravity update reads
+// as yaw information, and a gravity-only filter then grows confident about its unobservable yaw
+// (σ_yaw 30° → 4° in two updates from a 22° tilt error). (b) is the body-frame form of the
+// identity reset of the invariant EKF for the nav-frame error (Barrau & Bonnabel, "The Invariant
+// Extended Kalman Filter as a Stable Observer", IEEE TAC 62(4), 2017) and respects the
+// observability rule of Huang, Mourikis & Roumeliotis ("Observability-based rules for designing
+// consistent EKF SLAM estimators", IJRR 29(5), 2010). tests/test_attitude_filter_jacobians.cpp
+// checks both Jacobians against central differences; tests/test_attitude_filter_consistency.cpp
+// checks that gravity-only updates never shrink the variance about nav-up.
 // Sources: J. Sola, "Quaternion kinematics for the error-state Kalman filter", arXiv:1711.02508
-// (2017); Trawny & Roumeliotis (above).
+// (2017); Trawny & Roumeliotis (above); Barrau & Bonnabel; Huang et al. (above).
 
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include "hamilton/detail/cholesky3.hpp"
 #include "hamilton/detail/gyro_noise_integrals.hpp"
 #include "hamilton/exponential.hpp"
 #include "hamilton/perturbation.hpp"
@@ -52,12 +75,15 @@ enum class GyroBias : std::uint8_t {
   estimated,  ///< 6×6 covariance of [δθ, δb]; the bias is a random walk (GyroNoise::bias_random_walk)
 };
 
-/// Outcome of a measurement update.
+/// Outcome of a measurement update. A rejected update changes nothing; when several reasons
+/// apply, the status is the first in the order unhealthy, non_finite, zero_vector,
+/// not_positive_definite.
 enum class UpdateStatus : std::uint8_t {
   ok,                     ///< applied
   non_finite,             ///< a NaN/Inf in the measurement, the reference or the noise: nothing changed
-  zero_vector,            ///< the measured or the reference vector has zero (or subnormal) length: nothing changed
-  not_positive_definite,  ///< the innovation covariance S is not positive definite (σ ≤ 0, bad noise matrix): nothing changed
+  zero_vector,            ///< the measured or the reference vector is exactly zero: nothing changed
+  not_positive_definite,  ///< σ ≤ 0 or σ² not a positive normal number, R not positive definite (or singular to within its rounding), or S not positive definite: nothing changed
+  unhealthy,              ///< the filter's state holds a NaN/Inf (healthy() false, e.g. after a NaN gyro sample): nothing changed; reset() recovers
 };
 
 /// What a measurement update did.
@@ -178,14 +204,16 @@ class AttitudeFilter {
   using StateMatrix = Eigen::Matrix<T, kStates, kStates>;
 
   /// Starts from q_nb / |q_nb|, the covariance p0 and the bias estimate.
-  /// @param q_nb the initial attitude (any finite non-zero scale; zero or NaN gives an all-NaN attitude and healthy() false).
+  /// @param q_nb the initial attitude (any finite non-zero scale, e.g. |q| = 1e200 or 1e-200: 1/|q|
+  ///   is taken with a power-of-two rescale where |q|² over/underflows; zero or NaN gives an all-NaN
+  ///   attitude and healthy() false).
   /// @param p0 the initial covariance of [δθ, δb] (rad², (rad/s)²), symmetric positive definite.
   /// @param noise the gyro noise densities.
   /// @param bias the initial (or, for GyroBias::fixed, the known) gyro bias (rad/s).
   /// @param policy the AttitudeLoop renormalisation policy between updates.
   AttitudeFilter(const Quaternion<T>& q_nb, const StateMatrix& p0, const GyroNoise<T>& noise,
                  const Vector3<T>& bias = Vector3<T>::Zero(), RenormalizationPolicy policy = RenormalizationPolicy{}) noexcept
-      : loop_(q_nb.normalized(), policy), noise_(noise) {
+      : loop_(unit(q_nb), policy), noise_(noise) {
     set_covariance(p0);
     set_bias(bias);
   }
@@ -206,98 +234,186 @@ class AttitudeFilter {
   /// @param omega_measured_b the gyro reading ω_m in the body frame (rad/s).
   /// @param dt the sample interval (s).
   /// Bad input: no checks (the hot path). NaN/Inf make the state NaN from then on (healthy()
-  /// turns false; reset() recovers). dt = 0 changes nothing; dt < 0 steps the attitude back but
-  /// subtracts process noise, so P may lose positive definiteness: not a valid use.
+  /// turns false; reset() recovers). dt = 0 changes nothing, bit for bit (no renormalisation
+  /// either); dt < 0 steps the attitude back but subtracts process noise, so P may lose positive
+  /// definiteness: not a valid use. A vector of another scalar type is a compile error naming
+  /// the fix (cast<T>()).
   template <class VectorDerived>
   void propagate(const Eigen::MatrixBase<VectorDerived>& omega_measured_b, const T& dt) noexcept {
-    const Vector3<T> w = omega_measured_b - bias();
-    loop_.update_rate(w, dt);
-    const Vector3<T> phi = dt * w;
-    const Matrix3<T> a = to_rotation_matrix(from_rotation_vector(phi)).transpose();
-    Eigen::Map<StateMatrix> p(p_);
-    if constexpr (kStates == 3) {
-      const T sg2 = noise_.angle_random_walk * noise_.angle_random_walk;
-      StateMatrix pn = a * p * a.transpose();
-      pn.diagonal().array() += sg2 * dt;
-      p = T(0.5) * (pn + pn.transpose());
-    } else {
-      const Matrix3<T> b = -dt * right_jacobian(phi);
-      const detail::GyroProcessNoiseBlocks<T> q = detail::gyro_process_noise_blocks(phi, dt, noise_);
-      // Φ = [[A, B], [0, I]]: Φ P Φᵀ by blocks, 6 products of 3×3 instead of 2 of 6×6.
-      const Matrix3<T> ptb = p.template topRightCorner<3, 3>();
-      const Matrix3<T> pbb = p.template bottomRightCorner<3, 3>();
-      const Matrix3<T> m = a * ptb + b * pbb;                                   // new P_θb − Q_θb
-      const Matrix3<T> n = a * p.template topLeftCorner<3, 3>() + b * ptb.transpose();
-      Matrix3<T> ptt = n * a.transpose() + m * b.transpose() + q.attitude;
-      ptt = T(0.5) * (ptt + ptt.transpose()).eval();
-      const Matrix3<T> cross = m + q.cross;
-      p.template topLeftCorner<3, 3>() = ptt;
-      p.template topRightCorner<3, 3>() = cross;
-      p.template bottomLeftCorner<3, 3>() = cross.transpose();
-      p.template bottomRightCorner<3, 3>().diagonal().array() += q.bias;
+    static_assert(std::is_same_v<T, typename VectorDerived::Scalar>, "hamilton: mixed scalar types; use cast<T>()");
+    if constexpr (std::is_same_v<T, typename VectorDerived::Scalar>) {  // else only the static_assert's message
+      if (dt == T(0)) return;  // the loop's renormalisation schedule would otherwise still tick
+      const Vector3<T> w = omega_measured_b - bias();
+      loop_.update_rate(w, dt);
+      const Vector3<T> phi = dt * w;
+      const Matrix3<T> a = to_rotation_matrix(from_rotation_vector(phi)).transpose();
+      Eigen::Map<StateMatrix> p(p_);
+      if constexpr (kStates == 3) {
+        const T sg2 = noise_.angle_random_walk * noise_.angle_random_walk;
+        StateMatrix pn = a * p * a.transpose();
+        pn.diagonal().array() += sg2 * dt;
+        p = T(0.5) * (pn + pn.transpose());
+      } else {
+        const Matrix3<T> b = -dt * right_jacobian(phi);
+        const detail::GyroProcessNoiseBlocks<T> q = detail::gyro_process_noise_blocks(phi, dt, noise_);
+        // Φ = [[A, B], [0, I]]: Φ P Φᵀ by blocks, 6 products of 3×3 instead of 2 of 6×6.
+        const Matrix3<T> ptb = p.template topRightCorner<3, 3>();
+        const Matrix3<T> pbb = p.template bottomRightCorner<3, 3>();
+        const Matrix3<T> m = a * ptb + b * pbb;                                   // new P_θb − Q_θb
+        const Matrix3<T> n = a * p.template topLeftCorner<3, 3>() + b * ptb.transpose();
+        Matrix3<T> ptt = n * a.transpose() + m * b.transpose() + q.attitude;
+        ptt = T(0.5) * (ptt + ptt.transpose()).eval();
+        const Matrix3<T> cross = m + q.cross;
+        p.template topLeftCorner<3, 3>() = ptt;
+        p.template topRightCorner<3, 3>() = cross;
+        p.template bottomLeftCorner<3, 3>() = cross.transpose();
+        p.template bottomRightCorner<3, 3>().diagonal().array() += q.bias;
+      }
     }
   }
 
   /// A direction measurement with isotropic noise σ per axis (rad, ≈ the angular 1σ of the direction).
-  /// @param measured_b the measured direction in the body frame (any non-zero length: normalised here),
-  ///   e.g. the accelerometer's specific force at rest (points up) or the magnetometer's field.
+  /// @param measured_b the measured direction in the body frame (any finite non-zero length:
+  ///   normalised here), e.g. the accelerometer's specific force at rest (points up) or the magnetometer's field.
   /// @param reference_n the same direction in the navigation frame (normalised here), e.g. up or magnetic north.
-  /// @param sigma the noise 1σ of the unit measured direction per axis, > 0.
+  /// @param sigma the noise 1σ of the unit measured direction per axis, > 0, with σ² a normal
+  ///   number (√min ≤ σ ≤ √max: 1.5e-154 … 1.3e154 in double, 1.1e-19 … 1.8e19 in float).
   /// @return the status and the NIS; see the matrix overload.
+  /// Bad input (checked, state unchanged; first match in this order): healthy() false → unhealthy;
+  /// NaN/Inf in a vector or σ → non_finite; an exactly zero vector → zero_vector; σ ≤ 0 (also −0),
+  /// or σ² overflowing or below the smallest normal number → not_positive_definite. A vector of
+  /// another scalar type is a compile error naming the fix (cast<T>()).
   template <class D1, class D2>
   UpdateResult<T> update_direction(const Eigen::MatrixBase<D1>& measured_b, const Eigen::MatrixBase<D2>& reference_n,
                                    const T& sigma) noexcept {
-    return update_direction(measured_b, reference_n, Matrix3<T>((sigma * sigma) * Matrix3<T>::Identity()));
+    static_assert(std::is_same_v<T, typename D1::Scalar> && std::is_same_v<T, typename D2::Scalar>,
+                  "hamilton: mixed scalar types; use cast<T>()");
+    const T s2 = sigma * sigma;
+    // σ itself decides: σ² = +Inf from a finite σ is not non_finite, and (−σ)² must not pass.
+    const bool sigma_valid = sigma > T(0) && s2 >= std::numeric_limits<T>::min() && s2 <= std::numeric_limits<T>::max();
+    const bool sigma_finite = detail::all_finite(Eigen::Matrix<T, 1, 1>(sigma));
+    if constexpr (std::is_same_v<T, typename D1::Scalar> && std::is_same_v<T, typename D2::Scalar>) {
+      return update(measured_b, reference_n, Matrix3<T>(s2 * Matrix3<T>::Identity()), sigma_finite,
+                    sigma_valid ? RCheck::valid : RCheck::invalid);
+    } else {
+      return {UpdateStatus::non_finite, T(0)};  // not reached: the static_assert fails
+    }
   }
 
   /// A direction measurement z = normalise(measured_b) against h = R(q)ᵀ r̂_n, H = [[h]×, 0]:
   /// S = H P Hᵀ + R, K = P Hᵀ S⁻¹, δx = K (z − h), Joseph form P ← (I − KH) P (I − KH)ᵀ + K R Kᵀ;
-  /// injection q ← right_plus(q, δθ) (then normalised exactly), b ← b + δb; reset P ← G P Gᵀ with
-  /// G = diag(I − ½[δθ]×, I) (Sola 2017, §6.1–6.3; G is J_r(δθ) to first order). For an isotropic
-  /// R the radial component of z − h is ignored exactly (h is an eigenvector of S and Hᵀ h = 0).
-  /// @param measured_b the measured direction in the body frame (any non-zero length).
-  /// @param reference_n the reference direction in the navigation frame (any non-zero length).
+  /// injection q ← right_plus(q, δθ̂) (then normalised exactly), b ← b + δb̂; reset P ← G P Gᵀ
+  /// with G = diag(R(Exp(δθ̂))ᵀ, I), the rotation that carries the update's unobservable
+  /// direction to the new estimate's (derivation in the file comment). For an isotropic R the
+  /// radial component of z − h is ignored exactly (h is an eigenvector of S and Hᵀ h = 0).
+  /// @param measured_b the measured direction in the body frame (any finite non-zero length: a
+  ///   vector whose squared norm over- or underflows is rescaled by a power of two first).
+  /// @param reference_n the reference direction in the navigation frame (any finite non-zero length, likewise).
   /// @param noise_covariance R, the 3×3 covariance of the unit measured direction, symmetric positive
-  ///   definite (a rank-2 tangent-plane R is rejected: give the radial direction any positive variance).
+  ///   definite and not singular to within its rounding: rejected when 1/tr(R⁻¹) < 32 ε · max diag R
+  ///   (tr(R⁻¹) is between 1/λ_min and 3/λ_min, so a condition number λ_max/λ_min below about
+  ///   1/(96 ε), 4.7e13 in double and 8.7e4 in float, is always accepted; above 1/(32 ε), never).
+  ///   A rank-2 tangent-plane R, e.g.
+  ///   σ² (I − ĥĥᵀ), is rejected in every orientation: give the radial direction a variance, e.g. σ².
   /// @return ok and the NIS yᵀ S⁻¹ y (≈ χ² with 2 degrees of freedom for a consistent filter).
-  /// Bad input (checked; the state is left unchanged and the status says why): NaN/Inf in any
-  /// argument → non_finite; a zero or subnormal-length vector → zero_vector; S not positive
-  /// definite, or R not positive definite (e.g. σ = 0) → not_positive_definite.
+  /// Bad input (checked; the state is left unchanged and the status says why, the first that
+  /// applies in this order): healthy() false → unhealthy; NaN/Inf in any argument → non_finite;
+  /// an exactly zero vector → zero_vector; R not positive definite as above (e.g. σ = 0), or S
+  /// not positive definite or overflowing → not_positive_definite. A vector or matrix of another
+  /// scalar type is a compile error naming the fix (cast<T>()).
   template <class D1, class D2, class D3>
   UpdateResult<T> update_direction(const Eigen::MatrixBase<D1>& measured_b, const Eigen::MatrixBase<D2>& reference_n,
                                    const Eigen::MatrixBase<D3>& noise_covariance) noexcept {
-    const Vector3<T> zm = measured_b;
-    const Vector3<T> rn = reference_n;
-    const Matrix3<T> r = noise_covariance;
-    if (!detail::all_finite(zm) || !detail::all_finite(rn) || !detail::all_finite(r)) return {UpdateStatus::non_finite, T(0)};
-    // R itself must be positive definite: with a singular R, S is singular along h in exact
-    // arithmetic but its Cholesky factorisation may still succeed on rounding.
-    if (Eigen::LLT<Matrix3<T>>(r).info() != Eigen::Success) return {UpdateStatus::not_positive_definite, T(0)};
-    const T zn2 = zm.squaredNorm(), rn2 = rn.squaredNorm();
-    if (!(zn2 >= std::numeric_limits<T>::min()) || !(rn2 >= std::numeric_limits<T>::min())) {
-      return {UpdateStatus::zero_vector, T(0)};
+    static_assert(std::is_same_v<T, typename D1::Scalar> && std::is_same_v<T, typename D2::Scalar> &&
+                      std::is_same_v<T, typename D3::Scalar>,
+                  "hamilton: mixed scalar types; use cast<T>()");
+    if constexpr (std::is_same_v<T, typename D1::Scalar> && std::is_same_v<T, typename D2::Scalar> &&
+                  std::is_same_v<T, typename D3::Scalar>) {
+      return update(measured_b, reference_n, Matrix3<T>(noise_covariance), true, RCheck::factorise);
+    } else {
+      return {UpdateStatus::non_finite, T(0)};  // not reached: the static_assert fails
     }
+  }
+
+  /// The floor of 1/(tr(R⁻¹) · max diag R) below which R is taken as singular (see update_direction).
+  static constexpr T kNoiseConditionFloor = T(32) * std::numeric_limits<T>::epsilon();
+
+ private:
+  enum class RCheck : std::uint8_t { factorise, valid, invalid };
+
+  /// R positive definite with 1/(tr(R⁻¹) max diag R) ≥ 32 ε. tr(R⁻¹) ∈ [1/λ_min, 3/λ_min] whatever
+  /// the orientation (a pivot test alone is not: with the null vector's last component small,
+  /// the last pivot of a rounded singular R is λ_min / v₂², far above rounding).
+  [[nodiscard]] static bool noise_well_conditioned(const Matrix3<T>& r) noexcept {
+    const detail::Cholesky3<T> c = detail::cholesky3(r);
+    if (!c.ok) return false;
+    T dmax = r(0, 0);
+    if (r(1, 1) > dmax) dmax = r(1, 1);
+    if (r(2, 2) > dmax) dmax = r(2, 2);
+    return c.inverse_trace() * dmax * kNoiseConditionFloor <= T(1);  // NaN, Inf: false
+  }
+
+  /// q / |q| for any finite non-zero scale: where |q|² over/underflows, q is first scaled by the
+  /// power of two that brings its largest component to [1, 2) (exact, also for subnormal
+  /// components, whose 1/|q| itself would overflow). Zero, NaN, Inf: as normalized().
+  [[nodiscard]] static Quaternion<T> unit(const Quaternion<T>& q) noexcept {
+    if (detail::in_normal_range(q.squared_norm())) return q.normalized();
+    const T m = detail::max_magnitude(q.w(), q.x(), q.y(), q.z());
+    if (!(m > T(0) && m <= detail::largest_finite<T>())) return q.normalized();
+    const detail::Rescale<T> r = detail::rescale_by(m);
+    return Quaternion<T>(r(q.w()), r(q.x()), r(q.y()), r(q.z())).normalized();
+  }
+
+  /// v / |v| into `out`; false for an exactly zero v (v finite).
+  [[nodiscard]] static bool unit_vector(Vector3<T> v, Vector3<T>& out) noexcept {
     using std::sqrt;
-    const Vector3<T> z = zm / sqrt(zn2);
-    const Vector3<T> h = predict_direction(attitude(), Vector3<T>(rn / sqrt(rn2)));
+    T n2 = v.squaredNorm();
+    if (!(n2 >= std::numeric_limits<T>::min() && n2 <= std::numeric_limits<T>::max())) {
+      n2 = detail::rescale_vector(v);  // rare: brings the largest component to [1, 2)
+      if (!(n2 > T(0))) return false;
+    }
+    out = v / sqrt(n2);
+    return true;
+  }
+
+  UpdateResult<T> update(const Vector3<T>& zm, const Vector3<T>& rn, const Matrix3<T>& r, bool noise_finite,
+                         RCheck r_check) noexcept {
+    if (!healthy()) return {UpdateStatus::unhealthy, T(0)};
+    // The isotropic overload checks σ itself (noise_finite): its σ² may overflow from a finite σ.
+    if (!noise_finite || !detail::all_finite(zm) || !detail::all_finite(rn) ||
+        (r_check == RCheck::factorise && !detail::all_finite(r))) {
+      return {UpdateStatus::non_finite, T(0)};
+    }
+    Vector3<T> z, rhat;
+    if (!unit_vector(zm, z) || !unit_vector(rn, rhat)) return {UpdateStatus::zero_vector, T(0)};
+    // R itself must be positive definite, with a margin: a singular R (e.g. rank 2 in the tangent
+    // plane) makes S singular along h in exact arithmetic, yet both factorisations may succeed on
+    // rounding-level pivots.
+    if (r_check == RCheck::invalid || (r_check == RCheck::factorise && !noise_well_conditioned(r))) {
+      return {UpdateStatus::not_positive_definite, T(0)};
+    }
+    const Vector3<T> h = predict_direction(attitude(), rhat);
     const Matrix3<T> ht = skew(h);  // H = [ht, 0]
     Eigen::Map<StateMatrix> p(p_);
     const Eigen::Matrix<T, kStates, 3> pht = p.template leftCols<3>() * ht.transpose();
     const Matrix3<T> s = ht * pht.template topRows<3>() + r;
-    const Eigen::LLT<Matrix3<T>> llt(s);
-    if (llt.info() != Eigen::Success) return {UpdateStatus::not_positive_definite, T(0)};
-    const Eigen::Matrix<T, kStates, 3> k = llt.solve(pht.transpose()).transpose();  // P Hᵀ S⁻¹ (S symmetric)
+    const detail::Cholesky3<T> llt = detail::cholesky3(s);
+    if (!llt.ok) return {UpdateStatus::not_positive_definite, T(0)};
+    Eigen::Matrix<T, 3, kStates> kt = pht.transpose();
+    llt.solve_in_place(kt);  // Kᵀ = S⁻¹ H P (S symmetric)
+    const Eigen::Matrix<T, kStates, 3> k = kt.transpose();
     const Vector3<T> y = z - h;
-    const T nis = y.dot(llt.solve(y));
+    const T nis = llt.inverse_quadratic_form(y);
     const Eigen::Matrix<T, kStates, 1> dx = k * y;
     StateMatrix ikh = StateMatrix::Identity();
     ikh.template leftCols<3>() -= k * ht;
     StateMatrix pn = ikh * p * ikh.transpose() + k * r * k.transpose();
-    // Injection and reset.
+    // Injection and reset (G = R(Exp(δθ̂))ᵀ: see the file comment).
     const Vector3<T> dtheta = dx.template head<3>();
-    loop_.reset(right_plus(attitude(), dtheta).normalized());
+    const Quaternion<T> step = from_rotation_vector(dtheta);
+    loop_.reset((attitude() * step).normalized());  // right_plus(q, δθ̂)
     if constexpr (kStates == 6) set_bias(Vector3<T>(bias() + dx.template tail<3>()));
-    const Matrix3<T> g = Matrix3<T>::Identity() - T(0.5) * skew(dtheta);
+    const Matrix3<T> g = to_rotation_matrix(step).transpose();
     pn.template topLeftCorner<3, 3>() = (g * pn.template topLeftCorner<3, 3>() * g.transpose()).eval();
     if constexpr (kStates == 6) {
       pn.template topRightCorner<3, 3>() = (g * pn.template topRightCorner<3, 3>()).eval();
@@ -307,12 +423,13 @@ class AttitudeFilter {
     return {UpdateStatus::ok, nis};
   }
 
+ public:
   /// Restarts from a new attitude (normalised), covariance and bias, keeping the noise model and policy.
-  /// @param q_nb the attitude.
+  /// @param q_nb the attitude (any finite non-zero scale, as in the constructor).
   /// @param p0 the covariance.
   /// @param bias the bias (rad/s).
   void reset(const Quaternion<T>& q_nb, const StateMatrix& p0, const Vector3<T>& bias = Vector3<T>::Zero()) noexcept {
-    loop_.reset(q_nb.normalized());
+    loop_.reset(unit(q_nb));
     set_covariance(p0);
     set_bias(bias);
   }

@@ -28,7 +28,7 @@ enum class AttitudeStatus {
   too_few_vectors,  ///< fewer than 2 vectors (or fewer than 2 with positive weight): the rotation about a single vector is free; q_nb NaN (attitude_from_single_vector gives the minimal one by name)
   non_finite,       ///< a NaN/Inf component or weight; q_nb NaN
   invalid_weights,  ///< a negative weight, or all weights zero; q_nb NaN
-  zero_vector,      ///< an observation or reference of (near) zero length (squared norm below the smallest normal number); q_nb NaN
+  zero_vector,      ///< an observation or reference that is exactly zero (every finite non-zero length is normalised exactly, after a power-of-two rescaling); q_nb NaN
   parallel_vectors, ///< all observations (or all references) parallel or antiparallel, to √ε of the eigen-gap: the rotation about them is undetermined; q_nb is one of the minimisers
 };
 
@@ -52,6 +52,19 @@ template <class T>
   return {nan_quaternion<T>(), status, quiet_nan<T>(), quiet_nan<T>()};
 }
 
+/// v/|v| for a finite v ≠ 0 of any length: v is first scaled by a power of two (exact) so that
+/// its largest component is in [1, 2), where |v|² neither over- nor underflows.
+template <class T>
+[[nodiscard]] inline Vector3<T> unit_direction(const Vector3<T>& v) noexcept {
+  using std::abs;
+  T m = abs(v.x());
+  if (abs(v.y()) > m) m = abs(v.y());
+  if (abs(v.z()) > m) m = abs(v.z());
+  const Rescale<T> s = rescale_by(m);
+  const Vector3<T> u(s(v.x()), s(v.y()), s(v.z()));
+  return u / u.norm();
+}
+
 template <class T, class DB, class DR>
 [[nodiscard]] inline AttitudeEstimate<T> q_method(const Eigen::MatrixBase<DB>& body, const Eigen::MatrixBase<DR>& reference,
                                                   const T* w) noexcept {
@@ -61,32 +74,38 @@ template <class T, class DB, class DR>
   if (body.rows() != 3 || reference.rows() != 3 || reference.cols() != n)
     return attitude_failure<T>(AttitudeStatus::size_mismatch);
   if (n < 2) return attitude_failure<T>(AttitudeStatus::too_few_vectors);
-  const T tiny = std::numeric_limits<T>::min();
-  Matrix3<T> B = Matrix3<T>::Zero();
-  T W(0), wmin(1);
-  Eigen::Index positive = 0;
-  bool zero = false;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const T wi = w ? w[i] : T(1);
-    const Vector3<T> b = body.col(i), r = reference.col(i);
-    const T nb = b.squaredNorm(), nr = r.squaredNorm();
-    zero = zero || !(nb >= tiny) || !(nr >= tiny);
-    if (w) {
-      wmin = wi < wmin ? wi : wmin;
-      positive += wi > T(0) ? 1 : 0;
+  if (!all_finite(body) || !all_finite(reference)) return attitude_failure<T>(AttitudeStatus::non_finite);
+  // Weights: checked, then scaled by a power of two so that the largest is in [1, 2): Σ wᵢ
+  // cannot overflow for finite weights (at most N · 2), and the loss is scaled back at the end.
+  T wmin(1), wmax(1);
+  Eigen::Index positive = n;
+  if (w) {
+    wmax = T(0);
+    positive = 0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      if (!isfinite(w[i])) return attitude_failure<T>(AttitudeStatus::non_finite);
+      wmin = w[i] < wmin ? w[i] : wmin;
+      wmax = w[i] > wmax ? w[i] : wmax;
+      positive += w[i] > T(0) ? 1 : 0;
     }
-    W += wi;
-    B.noalias() += (wi / (sqrt(nb) * sqrt(nr))) * b * r.transpose();  // w b̂ r̂ᵀ
+    if (wmin < T(0) || !(wmax > T(0))) return attitude_failure<T>(AttitudeStatus::invalid_weights);
   }
-  if (!isfinite(W) || !all_finite(body) || !all_finite(reference)) return attitude_failure<T>(AttitudeStatus::non_finite);
-  if (w && (wmin < T(0) || !(W > T(0)))) return attitude_failure<T>(AttitudeStatus::invalid_weights);
-  if (zero || !all_finite(B)) return attitude_failure<T>(AttitudeStatus::zero_vector);
-  if (w && positive < 2) return attitude_failure<T>(AttitudeStatus::too_few_vectors);
+  const Rescale<T> ws = rescale_by(wmax);
+  Matrix3<T> B = Matrix3<T>::Zero();
+  T W(0);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Vector3<T> b = body.col(i), r = reference.col(i);
+    if ((b.array() == T(0)).all() || (r.array() == T(0)).all()) return attitude_failure<T>(AttitudeStatus::zero_vector);
+    const T wi = w ? ws(w[i]) : T(1);
+    W += wi;
+    B.noalias() += (wi * unit_direction(b)) * unit_direction(r).transpose();  // w b̂ r̂ᵀ
+  }
+  if (positive < 2) return attitude_failure<T>(AttitudeStatus::too_few_vectors);
   const DominantEigen4<T> e = dominant_eigen4(horn_matrix(B), W);  // λ₁ ≤ Σ wᵢ for unit vectors
   AttitudeEstimate<T> r;
   r.q_nb = canonical(Quaternion<T>(e.vector(0), e.vector(1), e.vector(2), e.vector(3)));
   const T loss = W - e.value;
-  r.loss = loss > T(0) ? loss : T(0);
+  r.loss = loss > T(0) ? (w ? ws.up(loss) : loss) : T(0);
   r.relative_gap = e.relative_gap;
   r.status = e.relative_gap <= sqrt(std::numeric_limits<T>::epsilon()) ? AttitudeStatus::parallel_vectors
                                                                         : AttitudeStatus::ok;
@@ -98,6 +117,8 @@ template <class T, class DB, class DR>
 /// Davenport's q-method with equal weights: the q_nb minimising ½ Σ |r̂ᵢ − R(q_nb) b̂ᵢ|².
 /// Each column is normalised first (b̂ = b/|b|), so raw accelerometer (m/s²) and magnetometer
 /// (µT) readings may be passed as they are; the weights alone set their relative trust.
+/// Any finite non-zero length works (subnormal to the largest finite: each column is scaled by a
+/// power of two before it is normalised).
 /// Bad input (checked in this order; see AttitudeStatus): not 3×N or count mismatch →
 /// size_mismatch; N < 2 → too_few_vectors; NaN/Inf → non_finite; a zero vector → zero_vector;
 /// relative eigen-gap ≤ √ε (two vectors closer than about 2 ε^{1/4} rad to parallel or
@@ -115,8 +136,11 @@ template <class DB, class DR>
 /// Davenport's q-method: the q_nb minimising Wahba's ½ Σ wᵢ |r̂ᵢ − R(q_nb) b̂ᵢ|² (Markley &
 /// Mortari 2000). For independent sensors with angular noise σᵢ (rad) the
 /// maximum-likelihood weights are wᵢ = 1/σᵢ² (any common factor cancels). Zero weights drop a
-/// vector; at least two must be positive. Negative or all-zero weights → invalid_weights; otherwise as the
-/// unweighted overload.
+/// vector; at least two must be positive. Any finite weights work (they are scaled by a power of
+/// two, so Σ wᵢ does not overflow; loss is in the caller's units and may itself overflow to Inf).
+/// Order: NaN/Inf → non_finite; negative or all-zero weights → invalid_weights; a zero vector →
+/// zero_vector; fewer than two positive weights → too_few_vectors; otherwise as the unweighted
+/// overload.
 /// @param body 3×N observations in the body frame
 /// @param reference 3×N the same directions in the navigation frame
 /// @param weights N non-negative weights (Eigen vector expression)
@@ -152,7 +176,8 @@ template <class DB, class DR>
 /// Mortari 2000): with t₁ = v₁/|v₁|, t₂ = (v₁ × v₂)/|v₁ × v₂|, t₃ = t₁ × t₂ in each frame,
 /// R = [t₁ʳ t₂ʳ t₃ʳ][t₁ᵇ t₂ᵇ t₃ᵇ]ᵀ. Use it when the first sensor is much better than the second
 /// (accelerometer at rest before magnetometer); the q-method weighs them instead.
-/// Bad input: a zero or non-finite vector → zero_vector / non_finite; b₁ ∥ b₂ or r₁ ∥ r₂
+/// Bad input: a non-finite or an exactly zero vector → non_finite / zero_vector (any other length
+/// is normalised exactly, as in attitude_from_vectors); b₁ ∥ b₂ or r₁ ∥ r₂
 /// (|t̂₁ × v̂₂| ≤ √ε, i.e. within √ε rad of parallel or antiparallel) → parallel_vectors; q_nb NaN.
 /// @param b1 first observation, body frame (trusted exactly)
 /// @param b2 second observation, body frame
@@ -173,12 +198,12 @@ template <class D1, class D2, class D3, class D4>
   for (const auto& x : v)
     if (!detail::all_finite(x)) return detail::attitude_failure<T>(AttitudeStatus::non_finite);
   for (const auto& x : v)
-    if (!(x.squaredNorm() >= std::numeric_limits<T>::min())) return detail::attitude_failure<T>(AttitudeStatus::zero_vector);
+    if ((x.array() == T(0)).all()) return detail::attitude_failure<T>(AttitudeStatus::zero_vector);
   const T lim = sqrt(std::numeric_limits<T>::epsilon());
   Matrix3<T> frame[2];
   for (int f = 0; f < 2; ++f) {
-    const Vector3<T> t1 = v[2 * f].normalized();
-    const Vector3<T> u2 = v[2 * f + 1].normalized();
+    const Vector3<T> t1 = detail::unit_direction(v[2 * f]);  // any finite non-zero length
+    const Vector3<T> u2 = detail::unit_direction(v[2 * f + 1]);
     const Vector3<T> c = t1.cross(u2);
     const T nc = c.norm();
     if (!(nc > lim)) return detail::attitude_failure<T>(AttitudeStatus::parallel_vectors);

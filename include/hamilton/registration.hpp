@@ -29,7 +29,7 @@ namespace hamilton {
 enum class RegistrationStatus {
   ok,                ///< a unique optimum; every field is valid
   size_mismatch,     ///< source and target (or weights) differ in number of columns, or a matrix is not 3×N; fields NaN
-  too_few_points,    ///< fewer than 3 points (or fewer than 3 with positive weight); fields NaN
+  too_few_points,    ///< fewer than 3 points (or, with valid weights, fewer than 3 positive ones); fields NaN
   non_finite,        ///< a NaN/Inf coordinate or weight (or the weighted sums overflow); fields NaN
   invalid_weights,   ///< a negative weight, or all weights zero; fields NaN
   coincident_points, ///< source or target points all coincide (spread ≤ 16 ε of the coordinates): rotation undetermined; rotation identity, scale 1, translation and rms valid for them
@@ -42,7 +42,7 @@ struct Registration {
   Quaternion<T> rotation;    ///< q_ts, unit, canonical sign (w ≥ 0)
   Vector3<T> translation;    ///< t_ts = b̄ − s R ā
   T scale;                   ///< s (exactly 1 for the rigid fit)
-  T rms;                     ///< √(Σ wᵢ |bᵢ − (s R aᵢ + t)|² / Σ wᵢ), the weighted RMS residual
+  T rms;                     ///< √(Σ wᵢ |bᵢ − (s R aᵢ + t)|² / Σ wᵢ), the weighted RMS residual at the returned transform, summed from the residuals themselves: accurate to a few ε of (rms + the largest target coordinate), since each residual is rounded to ε of the coordinates
   RegistrationStatus status; ///< see RegistrationStatus
   T relative_gap;            ///< (λ₁ − λ₂)/‖N‖_F ∈ [0, 2/√3]: how well the rotation is determined (0: not at all)
 
@@ -69,6 +69,16 @@ template <class T>
 [[nodiscard]] inline Registration<T> registration_failure(RegistrationStatus status) noexcept {
   const T nan = quiet_nan<T>();
   return {nan_quaternion<T>(), Vector3<T>::Constant(nan), nan, nan, status, nan};
+}
+
+/// s += x with the rounding error accumulated in c (Knuth's TwoSum, branch-free): the outer
+/// level of the blocked sums, so a sum of N terms in blocks of 32 is off by ~32 ε, not N/32 ε.
+template <class T>
+inline void compensated_add(T& s, T& c, const T& x) noexcept {
+  const T t = s + x;
+  const T z = t - s;
+  c += (s - (t - z)) + (x - z);
+  s = t;
 }
 
 /// Horn's method on 3×N a (source) and b (target) with weights w (nullptr: all 1).
@@ -99,27 +109,66 @@ template <class T>
   }
   if (!isfinite(W) || !all_finite(sa) || !all_finite(sb))
     return registration_failure<T>(RegistrationStatus::non_finite);
+  // Weights before their count: a negative weight is wrong whatever the count, and "3 positive"
+  // only means something once every weight is valid (so adding points is never the advice for it).
   if (w && (wmin < T(0) || !(W > T(0)))) return registration_failure<T>(RegistrationStatus::invalid_weights);
   if (w && positive < 3) return registration_failure<T>(RegistrationStatus::too_few_points);
-  const Vector3<T> ca = sa / W, cb = sb / W;
+  Vector3<T> ca = sa / W, cb = sb / W;
 
   // Pass 2: centred correlation and spreads (two passes: raw moments minus centroid products
-  // would lose ε |ā|² / spread² to cancellation for clouds far from the origin).
-  Matrix3<T> S = Matrix3<T>::Zero();
-  T ga(0), gb(0);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const T wi = w ? w[i] : T(1);
-    const Vector3<T> da = a.col(i) - ca, db = b.col(i) - cb;
-    const Vector3<T> wda = wi * da;
-    S.noalias() += wda * db.transpose();
-    ga += wda.dot(da);
-    gb += wi * db.squaredNorm();
+  // would lose ε |ā|² / spread² to cancellation for clouds far from the origin), corrected
+  // (Chan, Golub & LeVeque, Am. Stat. 37:242, 1983): the pass also sums the centred points, whose
+  // weighted mean δ is the first pass's rounding of the centroid (~N ε |ā| for a plain sum), and
+  // S, the spreads and the centroids are corrected by it. Sums in blocks of 32, the blocks'
+  // sums compensated: rounding ~32 ε of the sum at any N instead of N ε.
+  Matrix3<T> S = Matrix3<T>::Zero(), Sc = Matrix3<T>::Zero();  // sums and their compensations
+  Vector3<T> da_sum = Vector3<T>::Zero(), db_sum = Vector3<T>::Zero(), dac = Vector3<T>::Zero(), dbc = Vector3<T>::Zero();
+  T ga(0), gb(0), gac(0), gbc(0);
+  for (Eigen::Index i0 = 0; i0 < n; i0 += 32) {
+    const Eigen::Index i1 = i0 + 32 < n ? i0 + 32 : n;
+    Matrix3<T> Sk = Matrix3<T>::Zero();
+    Vector3<T> dak = Vector3<T>::Zero(), dbk = Vector3<T>::Zero();
+    T gak(0), gbk(0);
+    for (Eigen::Index i = i0; i < i1; ++i) {
+      const T wi = w ? w[i] : T(1);
+      const Vector3<T> da = a.col(i) - ca, db = b.col(i) - cb;
+      const Vector3<T> wda = wi * da, wdb = wi * db;
+      Sk.noalias() += wda * db.transpose();
+      dak += wda;
+      dbk += wdb;
+      gak += wda.dot(da);
+      gbk += wdb.dot(db);
+    }
+    for (int k = 0; k < 9; ++k) compensated_add(S(k), Sc(k), Sk(k));
+    for (int k = 0; k < 3; ++k) {
+      compensated_add(da_sum(k), dac(k), dak(k));
+      compensated_add(db_sum(k), dbc(k), dbk(k));
+    }
+    compensated_add(ga, gac, gak);
+    compensated_add(gb, gbc, gbk);
   }
+  S += Sc;
+  da_sum += dac;
+  db_sum += dbc;
+  ga += gac;
+  gb += gbc;
   if (!isfinite(ga) || !isfinite(gb)) return registration_failure<T>(RegistrationStatus::non_finite);
+  {
+    const Vector3<T> dla = da_sum / W, dlb = db_sum / W;  // Σ w (p − c) = W (p̄ − c)
+    S.noalias() -= dla * db_sum.transpose();
+    ga -= dla.dot(da_sum);
+    gb -= dlb.dot(db_sum);
+    ga = ga > T(0) ? ga : T(0);
+    gb = gb > T(0) ? gb : T(0);
+    ca += dla;
+    cb += dlb;
+  }
 
   Registration<T> r;
   // Coincident: centring rounds each coordinate to ε |p|, so a spread below (16 ε)² of the mean
-  // square coordinate magnitude (W |c|² + spread) is rounding, not geometry.
+  // square coordinate magnitude (W |c|² + spread) is rounding, not geometry. (With the corrected
+  // centroid the rounding left in a coincident set is ~ε |c| per point at every N; a plain sum's
+  // centroid was off by ~N ε |c|, beyond 16 ε from N ≈ 200 on.)
   const T k2 = T(256) * eps * eps;
   const bool coincident = ga <= k2 * (W * ca.squaredNorm() + ga) || gb <= k2 * (W * cb.squaredNorm() + gb);
   if (coincident) {
@@ -128,29 +177,37 @@ template <class T>
     r.status = RegistrationStatus::coincident_points;
     r.relative_gap = T(0);
   } else {
-    using std::sqrt;
-    const detail::DominantEigen4<T> e = dominant_eigen4(horn_matrix(S), sqrt(ga * gb));
-    r.rotation = canonical(Quaternion<T>(e.vector(0), e.vector(1), e.vector(2), e.vector(3)));
-    r.scale = with_scale ? e.value / ga : T(1);
-    r.relative_gap = e.relative_gap;
-    r.status = e.relative_gap <= sqrt(eps) ? RegistrationStatus::collinear_points : RegistrationStatus::ok;
-    // Σ w |b' − s R a'|² = gb − 2 s λ₁ + s² ga (λ₁ = Σ w b'·R a').
-    const T s = r.scale;
-    const T e2 = gb - T(2) * s * e.value + s * s * ga;
-    if (e2 > sqrt(eps) * gb) {
-      r.rms = sqrt(e2 / W);
-      r.translation = cb - s * rotate(r.rotation, ca);
-      return r;
+    // The eigenproblem in E (double for float: N formed in double from S costs N's own float
+    // rounding nothing, and the solver runs in double anyway).
+    using E = std::conditional_t<std::is_same_v<T, float>, double, T>;
+    const Eigen::Matrix<E, 4, 4> N = horn_matrix(Eigen::Matrix<E, 3, 3>(S.template cast<E>()));
+    detail::DominantEigen4<E> e = dominant_eigen4(N, E(sqrt(ga * gb)));
+    // A nearly repeated λ₁ (thin or nearly collinear sets): one refinement step in long double
+    // brings the solver's rounding (up to ~10 ε/gap) under N's own; a well-separated λ₁
+    // (gap ≥ ‖N‖/4) is within a few ε without it.
+    if constexpr (std::is_same_v<E, double>) {
+      if (e.relative_gap < 0.25) refine_dominant_eigenvector<long double>(N, e.vector);
     }
+    r.rotation = canonical(Quaternion<T>(T(e.vector(0)), T(e.vector(1)), T(e.vector(2)), T(e.vector(3))));
+    r.scale = with_scale ? T(e.value / E(ga)) : T(1);
+    r.relative_gap = T(e.relative_gap);
+    r.status = r.relative_gap <= sqrt(eps) ? RegistrationStatus::collinear_points : RegistrationStatus::ok;
   }
-  // Small residual (the closed form has lost ≥ half its digits to cancellation) or coincident:
-  // one more pass over the residuals themselves.
+  // Pass 3: the residuals themselves (the closed form Σ w |b'|² − 2 s λ₁ + s² Σ w |a'|² loses
+  // ε Σ w |b'|² / E of E to cancellation, and λ₁ carries the eigen-solver's rounding: √ε-relative
+  // for a good fit). Blocked as pass 2.
   const Matrix3<T> sR = r.scale * to_rotation_matrix(r.rotation);
-  T e2(0);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const T wi = w ? w[i] : T(1);
-    e2 += wi * ((b.col(i) - cb) - sR * (a.col(i) - ca)).squaredNorm();
+  T e2(0), e2c(0);
+  for (Eigen::Index i0 = 0; i0 < n; i0 += 32) {
+    const Eigen::Index i1 = i0 + 32 < n ? i0 + 32 : n;
+    T ek(0);
+    for (Eigen::Index i = i0; i < i1; ++i) {
+      const T wi = w ? w[i] : T(1);
+      ek += wi * ((b.col(i) - cb) - sR * (a.col(i) - ca)).squaredNorm();
+    }
+    compensated_add(e2, e2c, ek);
   }
+  e2 += e2c;
   r.rms = sqrt(e2 / W);
   r.translation = cb - sR * ca;
   return r;
@@ -191,15 +248,17 @@ template <class DS, class DT, class DW>
 /// Rigid registration (Horn 1987): the unit q_ts and t_ts minimising Σ |bᵢ − (R(q) aᵢ + t)|²
 /// for the columns aᵢ of `source` and bᵢ of `target`.
 ///
-/// Cost: two passes over the points (centroids, then the centred 3×3 correlation S), one 4×4
-/// eigenproblem (detail::dominant_eigen4: Newton on the characteristic polynomial, Jacobi when
-/// the top eigenvalue is within 1/64 of another in the polynomial's measure), and a third pass
-/// only when the residual is so small that Σ|b'|² − 2λ₁ + Σ|a'|² lost half its digits. No
+/// Cost: three passes over the points (centroids; the centred 3×3 correlation S, which also
+/// corrects the centroids' rounding; the residuals, for rms), one 4×4 eigenproblem
+/// (detail::dominant_eigen4: Newton on the characteristic polynomial, Jacobi when the top
+/// eigenvalue is within 1/64 of another in the polynomial's measure). No
 /// allocation for a Matrix3X, a Map or a 3-row block (any other expression is evaluated into a
 /// temporary). Coplanar points are fine (a unique optimum); collinear ones are not.
 ///
 /// Bad input (see RegistrationStatus; checked in this order): a matrix not 3×N or a column count
-/// mismatch → size_mismatch; N < 3 → too_few_points; NaN/Inf → non_finite; spread of source or
+/// mismatch → size_mismatch; N < 3 → too_few_points; NaN/Inf → non_finite; (weighted overloads)
+/// a negative weight or all zero → invalid_weights, then fewer than 3 positive → too_few_points;
+/// spread of source or
 /// target ≤ 16 ε of its coordinates' RMS magnitude → coincident_points; relative eigen-gap
 /// (λ₁ − λ₂)/‖N‖_F ≤ √ε (for noise-free points (σ₂ + σ₃)/|σ| with σ the source's principal
 /// second moments: a lateral width below about ε^{1/4} of the length, 1.2e-4 in double, 0.018
@@ -220,8 +279,9 @@ template <class DS, class DT>
 
 /// Weighted rigid registration: minimises Σ wᵢ |bᵢ − (R(q) aᵢ + t)|² (Horn 1987, weights
 /// in the centroids and in S). Zero weights drop points; at least 3 must be positive.
-/// Negative weights or all zero → invalid_weights; weights.size() ≠ N → size_mismatch; otherwise
-/// as the unweighted register_points.
+/// weights.size() ≠ N → size_mismatch; negative weights or all zero → invalid_weights (checked
+/// before the count of positive ones: such weights are wrong whatever their number); fewer than
+/// 3 positive → too_few_points; otherwise as the unweighted register_points.
 /// @param source 3×N points a
 /// @param target 3×N points b
 /// @param weights N non-negative weights (an Eigen vector expression)

@@ -121,6 +121,31 @@ bool rescale_matrix(Matrix3<T>& m) noexcept {
   return true;
 }
 
+/// The sign of det m for a finite 3×3 m whose determinant over- or underflows in T: each row,
+/// then each column, is scaled by the power of two that brings its largest entry to [1, 2)
+/// (exact; det changes by a positive factor), which brings a matrix that mixes huge, normal and
+/// subnormal entries back to where det is representable. 0 when a row or column is zero.
+template <class T>
+T determinant_sign(Matrix3<T> m) noexcept {
+  for (int pass = 0; pass < 2; ++pass) {
+    for (Eigen::Index i = 0; i < 3; ++i) {
+      T mx(0);
+      for (Eigen::Index j = 0; j < 3; ++j) {
+        const T e = pass == 0 ? m(i, j) : m(j, i);
+        if (magnitude(e) > mx) mx = magnitude(e);
+      }
+      if (!(mx > T(0))) return T(0);
+      const Rescale<T> r = rescale_by(mx);
+      for (Eigen::Index j = 0; j < 3; ++j) {
+        T& e = pass == 0 ? m(i, j) : m(j, i);
+        e = r(e);
+      }
+    }
+  }
+  const T det = m.determinant();
+  return det > T(0) ? T(1) : (det < T(0) ? T(-1) : T(0));
+}
+
 template <class Derived>
 [[nodiscard]] inline bool all_finite(const Eigen::MatrixBase<Derived>& m) noexcept {
   using std::isfinite;
@@ -612,9 +637,10 @@ struct RotationMatrixCheck {
 /// for `not_orthonormal` it is nearest_rotation_quaternion(R) (a repair the caller may accept
 /// or not; a unit quaternion for every finite R with a non-zero entry, at any scale; NaN for the
 /// all-zero R); for
-/// `reflection` and `non_finite` it is all-NaN. The sign of det R is taken from a
-/// power-of-two-scaled copy when det R over/underflows, so reflections are found at every
-/// scale; the reported determinant is det R as computed (±Inf or 0 there). The default tol
+/// `reflection` and `non_finite` it is all-NaN. The sign of det R is taken from a copy whose
+/// rows and columns are scaled by powers of two when det R over/underflows, so reflections are
+/// found at every scale and in matrices that mix huge, normal and subnormal entries; the
+/// reported determinant is det R as computed (±Inf or 0 there). The default tol
 /// (Eigen's dummy_precision: 1e-12 double, 1e-5 float) accepts any matrix built in T arithmetic
 /// from a unit quaternion (orthonormal to a few ε).
 /// @param R the matrix to check and convert
@@ -636,11 +662,9 @@ template <class MatrixDerived>
   using std::abs;
   const T det = m.determinant();
   const T orth = (m.transpose() * m - Matrix3<T>::Identity()).cwiseAbs().maxCoeff();
-  T det_sign = det;  // the sign of det R, from a power-of-two-scaled copy when det over/underflows
-  if (!detail::in_normal_range(abs(det))) {
-    Matrix3<T> scaled = m;
-    if (detail::rescale_matrix(scaled)) det_sign = scaled.determinant();
-  }
+  // The sign of det R, from a copy with rows and columns scaled by powers of two when det
+  // over/underflows (a uniform scale is not enough for a matrix that mixes normal and subnormal entries).
+  const T det_sign = detail::in_normal_range(abs(det)) ? det : detail::determinant_sign(m);
   if (det_sign < T(0)) return {detail::nan_quaternion<T>(), RotationMatrixStatus::reflection, orth, det};
   if (!(orth <= tol)) return {nearest_rotation_quaternion(m), RotationMatrixStatus::not_orthonormal, orth, det};
   return {from_rotation_matrix(m), RotationMatrixStatus::ok, orth, det};

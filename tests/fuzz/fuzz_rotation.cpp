@@ -86,9 +86,9 @@ void check_rotation(hf::Bytes& b, hf::Mode m) {
                         "non_finite only for NaN/Inf entries", "non_finite for a finite matrix");
     const hf::LD det = hf::ld(a.col(0)).dot(hf::ld(a.col(1)).cross(hf::ld(a.col(2))));
     // det R computed in T has a sign only where |det| is well above T's rounding of it
-    // (16 ε · Hadamard bound); and only where det of the matrix scaled by its largest entry is a normal number of
-    // T is it promised: the documented "every scale" is a uniform scale. (A matrix mixing 2π with
-    // subnormal entries, det ≈ −3e-331, is reported not_orthonormal: see the report.)
+    // (16 ε · Hadamard bound); it is asserted here only where det of the matrix scaled by its largest
+    // entry is a normal number of T. (Matrices that mix normal and subnormal entries, whose det
+    // underflows, are covered by tests/test_bad_input.cpp: the sign comes from row and column scaling.)
     const hf::LD hadamard = hf::ld(a.col(0)).norm() * hf::ld(a.col(1)).norm() * hf::ld(a.col(2)).norm();
     const hf::LD amax = hf::LD(a.cwiseAbs().maxCoeff());
     const bool det_resolvable = amax > 0 && std::fabs(det) > 16 * hf::eps<T>() * hadamard &&
@@ -107,9 +107,10 @@ void check_rotation(hf::Bytes& b, hf::Mode m) {
                           int(chk.status), det, hadamard, double(a(0, 0)), double(a(0, 1)), double(a(0, 2)),
                           double(a(1, 0)), double(a(1, 1)), double(a(1, 2)), double(a(2, 0)), double(a(2, 1)),
                           double(a(2, 2)));
-      // Known deviation (see the fuzz report): for the all-zero matrix nearest_rotation_quaternion
-      // returns all-NaN where its comment documents the identity; skipped here until fixed.
+      // The all-zero matrix has no nearest rotation: documented all-NaN (not_orthonormal).
       const bool all_zero = (a.array() == T(0)).all();
+      HAMILTON_FUZZ_CHECK(!all_zero || hf::all_nan(chk.quaternion), "checked_from_rotation_matrix",
+                          "all-NaN quaternion for the all-zero matrix", "status %d", int(chk.status));
       HAMILTON_FUZZ_CHECK(all_zero || (hf::finite(chk.quaternion) && hf::unit_error_eps(chk.quaternion) <= 8 &&
                                        chk.quaternion.w() >= T(0)),
                           "checked_from_rotation_matrix", "unit quaternion, w >= 0, for every finite R",

@@ -14,8 +14,10 @@
 #include <cmath>
 #include <limits>
 #include <type_traits>
+#include <utility>
 
 #include <Eigen/Core>
+#include <Eigen/LU>  // determinant() of the 4×4
 
 namespace hamilton::detail {
 
@@ -177,13 +179,21 @@ template <class T>
   T x = sqrt(T(3) / T(4) * trA2);
   const T ub = (upper - mu) / fro;
   if (ub < x) x = ub;
+  // Safeguard: λ₁ lies in [lo, hi] with hi the start (an upper bound) and lo = √(tr A²/12) (a
+  // traceless A's largest eigenvalue is smallest for the spectrum (a, a, a, −3a)). Exact Newton
+  // from above never leaves it; a step that does is rounding noise (p and P' both ~ε at a start
+  // that is a multiple root, e.g. a caller's bound that is attained by collinear points or
+  // parallel vectors: the first step once jumped to 1.3e7), so the iteration stops there.
+  const T hi = x, lo = sqrt(trA2 / T(12));
   for (int it = 0; it < 64; ++it) {
     const T x2 = x * x;
     const T p = (x2 + c2) * x2 + c1 * x + c0;
     const T dp = (T(4) * x2 + T(2) * c2) * x + c1;
     if (!(dp > T(0))) break;
     const T dx = p / dp;
-    x -= dx;
+    const T xn = x - dx;
+    if (!(xn >= lo && xn <= hi)) break;
+    x = xn;
     if (!(abs(dx) > T(2) * eps)) break;
   }
   const T x2 = x * x;
@@ -216,6 +226,72 @@ template <class T>
   r.relative_gap = x - y;
   r.method = Eigen4Method::characteristic_polynomial;
   return r;
+}
+
+/// One step of iterative refinement of an approximate dominant unit eigenvector v of the
+/// symmetric K (Wilkinson; Dongarra, Moler & Wilkinson, SIAM J. Numer. Anal. 20:23, 1983): the
+/// residual r = K v − θ v with θ = vᵀ K v in the wider type W, then the correction t ⟂ v from the
+/// bordered system [K − θI, v; vᵀ, 0] [t; μ] = [−r; 0] in T (Gaussian elimination with partial
+/// pivoting), v ← (v + t)/|v + t|. The eigen-solvers' eigenvector carries their own rounding,
+/// ~C ε ‖K‖/gap with C up to ~10 for nearly repeated λ₁ (the adjugate's minors cancel to the
+/// gap); after the step what is left is the perturbation from K's own rounding, plus ε² ‖K‖²/gap²
+/// from the correction solve. Costs ~100 ns in double with an x87 long double (a software quad
+/// long double, e.g. aarch64 Linux, costs more); a no-op when W is not wider than T.
+/// @param K the symmetric 4×4 whose dominant eigenvector v approximates
+/// @param v a unit approximation of the dominant eigenvector (overwritten with the refined one)
+template <class W, class T>
+inline void refine_dominant_eigenvector(const Eigen::Matrix<T, 4, 4>& K, Eigen::Matrix<T, 4, 1>& v) noexcept {
+  if constexpr (std::numeric_limits<W>::digits > std::numeric_limits<T>::digits) {
+    using std::abs;
+    using std::sqrt;
+    W kv[4];
+    W theta(0);
+    for (int i = 0; i < 4; ++i) {
+      kv[i] = W(0);
+      for (int j = 0; j < 4; ++j) kv[i] += W(K(i, j)) * W(v(j));
+      theta += W(v(i)) * kv[i];
+    }
+    const W vv = W(v(0)) * W(v(0)) + W(v(1)) * W(v(1)) + W(v(2)) * W(v(2)) + W(v(3)) * W(v(3));
+    theta /= vv;
+    // Bordered 5×5 system in T, augmented with the right-hand side.
+    T m[5][6];
+    const T th = T(theta);
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) m[i][j] = K(i, j);
+      m[i][i] -= th;
+      m[i][4] = v(i);
+      m[4][i] = v(i);
+      m[i][5] = -T(kv[i] - theta * W(v(i)));
+    }
+    m[4][4] = T(0);
+    m[4][5] = T(0);
+    for (int c = 0; c < 5; ++c) {
+      int piv = c;
+      for (int i = c + 1; i < 5; ++i)
+        if (abs(m[i][c]) > abs(m[piv][c])) piv = i;
+      if (!(abs(m[piv][c]) > T(0))) return;  // singular (or NaN): keep v
+      if (piv != c)
+        for (int j = c; j < 6; ++j) std::swap(m[c][j], m[piv][j]);
+      for (int i = c + 1; i < 5; ++i) {
+        const T f = m[i][c] / m[c][c];
+        for (int j = c; j < 6; ++j) m[i][j] -= f * m[c][j];
+      }
+    }
+    T t[5];
+    for (int i = 4; i >= 0; --i) {
+      T x = m[i][5];
+      for (int j = i + 1; j < 5; ++j) x -= m[i][j] * t[j];
+      t[i] = x / m[i][i];
+    }
+    const Eigen::Matrix<T, 4, 1> u(v(0) + t[0], v(1) + t[1], v(2) + t[2], v(3) + t[3]);
+    const T n2 = u.squaredNorm();
+    // Accept only a small correction (|t| ≤ 1/4): a large one means the gap is at rounding
+    // level and the system is noise; the solvers' vector is as good as any then.
+    if (n2 > T(0) && (u - v).squaredNorm() <= T(1) / T(16)) v = u / sqrt(n2);
+  } else {
+    (void)K;
+    (void)v;
+  }
 }
 
 /// Horn's 4×4 symmetric N for the correlation S = Σ wᵢ aᵢ bᵢᵀ (S(i, j) = Σ w a_i b_j): for a unit

@@ -70,3 +70,10 @@ set_tests_properties(compile_fail.cxx14 PROPERTIES
   PASS_REGULAR_EXPRESSION "error: .*hamilton needs C\\+\\+17 or later" RESOURCE_LOCK hamilton_build_tree LABELS compile_fail)
 # Assigning through a read-only rigid-transform view.
 hamilton_expect_compile_error(assign_through_const_transform_map 30 "cannot assign through a RigidTransformMap<const T>")
+# update_increments on a batch view without the previous-increment arrays (a null dereference
+# once): the rates-only view type has no such update.
+hamilton_expect_compile_error(batch_rates_view_update_increments 31 "update_increments needs the previous-increment arrays")
+# A float vector into a double AttitudeFilter (issue 17, point 18): the mixed-scalar message, not
+# 83 lines of Eigen internals.
+hamilton_expect_compile_error(filter_propagate_float_rate 50 "mixed scalar types; use cast<T>")
+hamilton_expect_compile_error(filter_update_float_direction 51 "mixed scalar types; use cast<T>")

@@ -49,6 +49,16 @@ int main() {
   writable_pose = hamilton::RigidTransform<double>();  // assigning through a mutable transform view
   const hamilton::RigidTransformMap<const double> read_only_pose(pose_buffer);
   sink += read_only_pose.translation().x();
+  double bw[2] = {1.0, 1.0}, bx[2] = {}, by[2] = {}, bz[2] = {}, bp[2] = {}, bq[2] = {}, br[2] = {};
+  hamilton::AttitudeRateBatchView<double> rates_view(bw, bx, by, bz, 2);  // rates only
+  rates_view.update_rates(bx, by, bz, 0.01);
+  hamilton::AttitudeBatchView<double> full_view(bw, bx, by, bz, bp, bq, br, 2);  // with previous increments
+  full_view.update_increments(bx, by, bz);
+  sink += bw[1];
+  hamilton::AttitudeFilter<double> filter(qd, hamilton::AttitudeFilter<double>::diagonal_covariance(0.1, 0.01),
+                                          hamilton::GyroNoise<double>{1e-3, 1e-5});
+  filter.propagate(Eigen::Vector3f(0.1F, 0.0F, 0.0F).cast<double>(), 0.01);  // the fix the message names
+  sink += filter.update_direction(Eigen::Vector3f(0.0F, 0.0F, 1.0F).cast<double>(), Eigen::Vector3d::UnitZ(), 0.01).nis;
 #elif HAMILTON_COMPILE_FAIL_CASE == 1
   read_only = qd;  // assigning through QuaternionMap<const double>
 #elif HAMILTON_COMPILE_FAIL_CASE == 2
@@ -100,6 +110,19 @@ int main() {
   double pose_buffer[7] = {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   hamilton::RigidTransformMap<const double> read_only_pose(pose_buffer);
   read_only_pose = hamilton::RigidTransform<double>();  // assigning through RigidTransformMap<const double>
+#elif HAMILTON_COMPILE_FAIL_CASE == 31
+  double bw[2] = {1.0, 1.0}, bx[2] = {}, by[2] = {}, bz[2] = {};
+  hamilton::AttitudeRateBatchView<double> rates_view(bw, bx, by, bz, 2);
+  rates_view.update_increments(bx, by, bz);  // no previous-increment arrays: coning needs them
+  sink += bw[1];
+#elif HAMILTON_COMPILE_FAIL_CASE == 50
+  hamilton::AttitudeFilter<double> filter(qd, hamilton::AttitudeFilter<double>::diagonal_covariance(0.1, 0.01),
+                                          hamilton::GyroNoise<double>{1e-3, 1e-5});
+  filter.propagate(Eigen::Vector3f(0.1F, 0.0F, 0.0F), 0.01);  // a float rate into a double filter
+#elif HAMILTON_COMPILE_FAIL_CASE == 51
+  hamilton::AttitudeFilter<double> filter(qd, hamilton::AttitudeFilter<double>::diagonal_covariance(0.1, 0.01),
+                                          hamilton::GyroNoise<double>{1e-3, 1e-5});
+  sink += filter.update_direction(Eigen::Vector3f(0.0F, 0.0F, 1.0F), Eigen::Vector3d::UnitZ(), 0.01).nis;
 #else
 #error "unknown HAMILTON_COMPILE_FAIL_CASE"
 #endif

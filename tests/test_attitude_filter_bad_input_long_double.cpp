@@ -1,0 +1,4 @@
+// The long double instantiation of test_attitude_filter_bad_input.cpp, in a unit of its own for compile
+// time (the test names are the same: FilterBadInput/long_double.*).
+#define HAMILTON_FILTER_SCALAR_TYPES long double
+#include "test_attitude_filter_bad_input.cpp"  // NOLINT(bugprone-suspicious-include)
