@@ -3,7 +3,7 @@
 #   bash scripts/build-cost.sh [BUILD_DIR] [--top N] [--max-test-seconds S]
 # BUILD_DIR (default build/) is a build folder configured by scripts/lib.sh (scripts/test.sh,
 # .ci/run), whose compiler launcher scripts/timed-compile.sh records the CPU seconds (user +
-# system) of every compile in compile-cost.tsv. Without that file, the Ninja log's wall seconds
+# system) of every compile in BUILD_DIR/compile-cost.tsv. Without that file, the Ninja log's wall seconds
 # are printed instead (on a busy machine they include waiting). With --max-test-seconds S, exits
 # 1 when a test unit (tests/...) cost more than S CPU seconds.
 set -euo pipefail
@@ -25,8 +25,10 @@ table="$(mktemp)"
 trap 'rm -f "$table"' EXIT
 if [[ -s "$dir/compile-cost.tsv" ]]; then
   unit="CPU s"
-  # The last record of each output (a rebuilt unit replaces its earlier cost).
-  awk -F'\t' '{ cost[$3] = $1 } END { for (o in cost) printf "%.1f\t%s\n", cost[o], o }' "$dir/compile-cost.tsv" >"$table"
+  # The last record of each output (a rebuilt unit replaces its earlier cost), relative to the build folder.
+  root="$(cd "$dir" && pwd -P)/"
+  awk -F'\t' -v root="$root" '{ o = $3; if (index(o, root) == 1) o = substr(o, length(root) + 1); cost[o] = $1 }
+    END { for (o in cost) printf "%.1f\t%s\n", cost[o], o }' "$dir/compile-cost.tsv" >"$table"
 elif [[ -s "$dir/.ninja_log" ]]; then
   unit="wall s"
   awk -F'\t' 'NR > 1 && $4 ~ /\.o$|\.gch$/ { cost[$4] = ($2 - $1) / 1000 } END { for (o in cost) printf "%.1f\t%s\n", cost[o], o }' \

@@ -37,7 +37,9 @@ hamilton_configure() {
   fi
   # Every compile through scripts/timed-compile.sh, which records its CPU seconds for
   # scripts/build-cost.sh; then through ccache when installed.
-  local launcher="$HAMILTON_ROOT/scripts/timed-compile.sh"
+  local log="$build_dir/compile-cost.tsv"
+  [[ "$log" == /* ]] || log="$PWD/$log"
+  local launcher="$HAMILTON_ROOT/scripts/timed-compile.sh;--log;$log"
   if command -v ccache >/dev/null 2>&1; then launcher+=";ccache"; fi
   args+=("-DCMAKE_CXX_COMPILER_LAUNCHER=$launcher")
   cmake -S "$HAMILTON_ROOT" -B "$build_dir" "${args[@]}" -DCMAKE_CXX_COMPILER="$cxx_path" "$@"

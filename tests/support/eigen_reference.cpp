@@ -28,6 +28,8 @@ Eigen::Matrix<T, 4, 4> eigen_umeyama(const Eigen::Matrix<T, 3, Eigen::Dynamic>& 
 }
 template Eigen::Matrix<float, 4, 4> eigen_umeyama(const Eigen::Matrix3Xf&, const Eigen::Matrix3Xf&, bool);
 template Eigen::Matrix<double, 4, 4> eigen_umeyama(const Eigen::Matrix3Xd&, const Eigen::Matrix3Xd&, bool);
+template Eigen::Matrix<long double, 4, 4> eigen_umeyama(const Eigen::Matrix<long double, 3, Eigen::Dynamic>&,
+                                                       const Eigen::Matrix<long double, 3, Eigen::Dynamic>&, bool);
 
 Eigen::Matrix<long double, 3, 3> eigen_svd_nearest_rotation(const Eigen::Matrix<long double, 3, 3>& a) {
   using M3R = Eigen::Matrix<long double, 3, 3>;

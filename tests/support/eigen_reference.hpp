@@ -15,7 +15,7 @@ namespace hamilton::test {
 template <class T>
 Eigen::Quaternion<T> eigen_from_two_vectors(const Eigen::Matrix<T, 3, 1>& a, const Eigen::Matrix<T, 3, 1>& b);
 
-/// Eigen::umeyama(a, b, with_scaling) of 3×N point sets as a 4×4 homogeneous matrix. Float and double only.
+/// Eigen::umeyama(a, b, with_scaling) of 3×N point sets as a 4×4 homogeneous matrix.
 template <class T>
 Eigen::Matrix<T, 4, 4> eigen_umeyama(const Eigen::Matrix<T, 3, Eigen::Dynamic>& a, const Eigen::Matrix<T, 3, Eigen::Dynamic>& b,
                                      bool with_scaling);

@@ -15,8 +15,9 @@ function(hamilton_expect_compile_error name case regex)
   add_test(NAME compile_fail.${name}
     COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target ${target} --config $<CONFIG>)
   # Builds of one tree must not run concurrently (ctest -j).
+  # COST: started first, so that their serial chain runs beside the rest of the suite (ctest -j).
   set_tests_properties(compile_fail.${name} PROPERTIES
-    PASS_REGULAR_EXPRESSION "${regex}" RESOURCE_LOCK hamilton_build_tree LABELS compile_fail)
+    PASS_REGULAR_EXPRESSION "${regex}" RESOURCE_LOCK hamilton_build_tree LABELS compile_fail COST 1000)
 endfunction()
 
 # The positive control: a plain test, passes when the build exits 0.
@@ -25,7 +26,7 @@ target_compile_definitions(compile_fail_control PRIVATE HAMILTON_COMPILE_FAIL_CA
 target_link_libraries(compile_fail_control PRIVATE hamilton::hamilton hamilton_warnings)
 add_test(NAME compile_fail.control
   COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target compile_fail_control --config $<CONFIG>)
-set_tests_properties(compile_fail.control PROPERTIES RESOURCE_LOCK hamilton_build_tree LABELS compile_fail)
+set_tests_properties(compile_fail.control PROPERTIES RESOURCE_LOCK hamilton_build_tree LABELS compile_fail COST 2000)
 
 set(_const_map_write "assignment of read-only location|cannot assign to return value because function .*w.* returns a const value")
 hamilton_expect_compile_error(assign_through_const_map 1 "cannot assign through a QuaternionMap<const T>")
