@@ -22,7 +22,10 @@ find_package(Ceres QUIET)
 string(REPLACE "-O3" "-O2" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
 
 # Eigen's own answers for the cross-checks (decompositions, matrix functions), compiled once.
-add_library(hamilton_test_references STATIC "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_reference.cpp")
+# One unit per scalar type, so that they build in parallel (tests/support/eigen_reference.hpp).
+add_library(hamilton_test_references STATIC "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_reference_float.cpp"
+                                            "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_reference_double.cpp"
+                                            "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_reference_long_double.cpp")
 target_link_libraries(hamilton_test_references PRIVATE hamilton_warnings PUBLIC Eigen3::Eigen)
 
 # What every test links and sees: the library, the warnings, GoogleTest, tests/support.

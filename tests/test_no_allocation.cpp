@@ -2,10 +2,7 @@
 // sized, aligned) are replaced by counting versions that forward to malloc/free, and the count
 // is compared before and after each call, over a few hundred random inputs per function.
 // Forwarding to malloc/free keeps this compatible with ASan, which intercepts those.
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
+#include "counting_allocator.hpp"
 #include "test_support.hpp"
 
 #include "hamilton/attitude_batch.hpp"
@@ -19,96 +16,12 @@
 #include "hamilton/rigid_transform.hpp"
 #include "hamilton/rotation.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-
-void* counted_alloc(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(n == 0 ? 1 : n);
-}
-void* counted_aligned_alloc(std::size_t n, std::align_val_t al) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  std::size_t a = static_cast<std::size_t>(al);
-  if (a < sizeof(void*)) a = sizeof(void*);
-  void* p = nullptr;
-  if (posix_memalign(&p, a, n == 0 ? 1 : n) != 0) return nullptr;
-  return p;
-}
-// Out of line, so that g++ 12 does not pair the inlined free() with operator new
-// (-Wmismatched-new-delete): every pointer freed here came from malloc or posix_memalign.
-#if defined(__GNUC__)
-__attribute__((noinline))
-#endif
-void counted_free(void* p) noexcept {
-  std::free(p);
-}
-}  // namespace
-
-// Replacements of every global allocation function (C++17 [new.delete]).
-void* operator new(std::size_t n) {
-  if (void* p = counted_alloc(n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  if (void* p = counted_alloc(n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n); }
-void* operator new(std::size_t n, std::align_val_t al) {
-  if (void* p = counted_aligned_alloc(n, al)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t al) {
-  if (void* p = counted_aligned_alloc(n, al)) return p;
-  throw std::bad_alloc();
-}
-void* operator new(std::size_t n, std::align_val_t al, const std::nothrow_t&) noexcept {
-  return counted_aligned_alloc(n, al);
-}
-void* operator new[](std::size_t n, std::align_val_t al, const std::nothrow_t&) noexcept {
-  return counted_aligned_alloc(n, al);
-}
-void operator delete(void* p) noexcept { counted_free(p); }
-void operator delete[](void* p) noexcept { counted_free(p); }
-void operator delete(void* p, std::size_t) noexcept { counted_free(p); }
-void operator delete[](void* p, std::size_t) noexcept { counted_free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { counted_free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { counted_free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { counted_free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { counted_free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { counted_free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { counted_free(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { counted_free(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { counted_free(p); }
-
 namespace hamilton {
 namespace {
 
-/// Allocations made while f() runs.
-template <class F>
-long allocations_in(F&& f) {
-  const long before = g_allocations.load(std::memory_order_relaxed);
-  f();
-  return g_allocations.load(std::memory_order_relaxed) - before;
-}
-
-/// Keeps a result alive (so the call is not optimised away) and checks it is finite at the end.
-template <class T>
-struct Sink {
-  T sum = T(0);
-  template <class D>
-  void operator()(const Eigen::MatrixBase<D>& m) {
-    sum += m.sum();
-  }
-  template <class A>
-  void operator()(const QuaternionBase<A>& q) {
-    sum += q.w() + q.x() + q.y() + q.z();
-  }
-  void operator()(const T& x) { sum += x; }
-};
-
-constexpr int kCases = 300;  // random inputs per function
+using test::allocations_in;
+using test::kCases;
+using test::Sink;
 
 template <class T>
 class NoAllocation : public ::testing::Test {};
@@ -225,53 +138,6 @@ TYPED_TEST(NoAllocation, AttitudeLoopUpdates) {
   }
   EXPECT_TRUE(loop.healthy());
   EXPECT_EQ(allocations_in([&] { loop.reset(); }), 0) << "reset";
-}
-
-TYPED_TEST(NoAllocation, AttitudeBatchOverPreallocatedStorage) {
-  using T = TypeParam;
-  SCOPED_TRACE(test::seed_trace());
-  auto rng = test::make_rng();
-  constexpr std::size_t n = 37;  // not a multiple of any vector width: the scalar tail runs too
-  AttitudeBatch<T> batch(n, test::random_unit_quaternion<T>(rng));  // allocates here, once
-  std::vector<T> w(n, T(1)), x(n, T(0)), y(n, T(0)), z(n, T(0)), px(n, T(0)), py(n, T(0)), pz(n, T(0));
-  AttitudeBatchView<T> view(w.data(), x.data(), y.data(), z.data(), px.data(), py.data(), pz.data(), n);
-  Eigen::Matrix<T, Eigen::Dynamic, 3> omega(n, 3);
-  for (int i = 0; i < kCases; ++i) {
-    omega.setRandom();
-    const T dt = T(1e-3);
-    EXPECT_EQ(allocations_in([&] { batch.update_rates(omega, dt); }), 0) << "AttitudeBatch::update_rates";
-    EXPECT_EQ(allocations_in([&] { batch.update_increments(omega.col(0).data(), omega.col(1).data(), omega.col(2).data()); }), 0)
-        << "AttitudeBatch::update_increments";
-    EXPECT_EQ(allocations_in([&] { view.update_rates(omega, dt); }), 0) << "AttitudeBatchView::update_rates";
-    EXPECT_EQ(allocations_in([&] { view.update_increments(omega); }), 0) << "AttitudeBatchView::update_increments";
-  }
-  EXPECT_TRUE(is_finite(batch.attitude(n - 1)));
-  EXPECT_TRUE(is_finite(view.attitude(n - 1)));
-}
-
-TYPED_TEST(NoAllocation, AttitudeFilterPropagateAndUpdate) {
-  using T = TypeParam;
-  SCOPED_TRACE(test::seed_trace());
-  auto rng = test::make_rng();
-  using F = AttitudeFilter<T>;
-  GyroNoise<T> noise;
-  noise.angle_random_walk = T(1e-3);
-  noise.bias_random_walk = T(1e-5);
-  F filter(test::random_unit_quaternion<T>(rng), F::diagonal_covariance(T(0.1), T(0.01)), noise);
-  AttitudeFilter<T, GyroBias::fixed> fixed(Quaternion<T>::identity(),
-                                           AttitudeFilter<T, GyroBias::fixed>::diagonal_covariance(T(0.1)), noise);
-  const Vector3<T> up(T(0), T(0), T(1));
-  for (int i = 0; i < kCases; ++i) {
-    const Vector3<T> w = test::random_vector<T>(rng, 0.1);
-    const Vector3<T> meas = rotate_inverse(filter.attitude(), up) + test::random_vector<T>(rng, 0.01);
-    EXPECT_EQ(allocations_in([&] { filter.propagate(w, T(1e-2)); }), 0) << "propagate";
-    EXPECT_EQ(allocations_in([&] { static_cast<void>(filter.update_direction(meas, up, T(0.05))); }), 0)
-        << "update_direction";
-    EXPECT_EQ(allocations_in([&] { fixed.propagate(w, T(1e-2)); }), 0) << "propagate (fixed bias)";
-    EXPECT_EQ(allocations_in([&] { static_cast<void>(fixed.update_direction(meas, up, T(0.05))); }), 0)
-        << "update_direction (fixed bias)";
-  }
-  EXPECT_TRUE(filter.healthy());
 }
 
 }  // namespace

@@ -34,7 +34,14 @@ using test::Real;
 
 template <class T>
 class Registration : public ::testing::Test {};
-TYPED_TEST_SUITE(Registration, test::ScalarTypes, test::ScalarNames);
+#ifndef HAMILTON_REGISTRATION_SCALAR_TYPES
+// float and double here; long double in test_registration_long_double.cpp (a unit of its own for
+// compile time; the test names are the same).
+#define HAMILTON_REGISTRATION_SCALAR_TYPES float, double
+#define HAMILTON_REGISTRATION_UNTYPED_TESTS 1
+#endif
+using RegistrationScalarTypes = ::testing::Types<HAMILTON_REGISTRATION_SCALAR_TYPES>;
+TYPED_TEST_SUITE(Registration, RegistrationScalarTypes, test::ScalarNames);
 
 using test::print_max;
 
@@ -450,6 +457,7 @@ TYPED_TEST(Registration, DegenerateInputGetsAStatus) {
   }
 }
 
+#if defined(HAMILTON_REGISTRATION_UNTYPED_TESTS)
 TEST(RegistrationThresholds, NearlyCollinearDoubleIsSolved) {
   // Widths 1e-1 … 1e-3 of a 19-long line in double: relative gaps ≈ 3e-5 … 3e-9 straddle
   // √ε = 1.5e-8; above it solved, with the rotation error within the ε/gap bound.
@@ -464,5 +472,6 @@ TEST(RegistrationThresholds, NearlyCollinearDoubleIsSolved) {
     EXPECT_LE(angular_distance(r.rotation, q), 16 * eps<double>() / r.relative_gap);  // the ε/gap bound, C = 16 as above
   }
 }
+#endif  // HAMILTON_REGISTRATION_UNTYPED_TESTS
 
 }  // namespace

@@ -1,5 +1,5 @@
 #pragma once
-// Eigen's own answers for the cross-checks, compiled once (tests/support/eigen_reference.cpp,
+// Eigen's own answers for the cross-checks, compiled once (tests/support/eigen_reference_<scalar>.cpp,
 // the static library hamilton_test_references). Eigen's decompositions and matrix functions cost
 // seconds of template instantiation per scalar type; declared here and instantiated there, they
 // are paid once per build instead of in every test that compares against them.
