@@ -1,22 +1,24 @@
 #!/usr/bin/env bash
 # What a build's translation units cost, slowest first.
-#   bash scripts/build-cost.sh [BUILD_DIR] [--top N] [--max-test-seconds S]
+#   bash scripts/build-cost.sh [BUILD_DIR] [--top N] [--warn-test-seconds W] [--max-test-seconds S]
 # BUILD_DIR (default build/) is a build folder configured by scripts/lib.sh (scripts/test.sh,
 # .ci/run), whose compiler launcher scripts/timed-compile.sh records the CPU seconds (user +
 # system) of every compile in BUILD_DIR/compile-cost.tsv. Without that file, the Ninja log's wall seconds
-# are printed instead (on a busy machine they include waiting). With --max-test-seconds S, exits
-# 1 when a test unit (tests/...) cost more than S CPU seconds.
+# are printed instead (on a busy machine they include waiting). With --warn-test-seconds W, lists
+# the test units (tests/...) over W; with --max-test-seconds S, exits 1 when one is over S.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 dir="$HAMILTON_ROOT/build"
 top=0
 max=""
+warn=""
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --top) top="$2"; shift 2 ;;
     --max-test-seconds) max="$2"; shift 2 ;;
-    -h | --help) sed -n '2,9p' "$0"; exit 0 ;;
+    --warn-test-seconds) warn="$2"; shift 2 ;;
+    -h | --help) sed -n '2,10p' "$0"; exit 0 ;;
     *) dir="$1"; shift ;;
   esac
 done
@@ -44,8 +46,20 @@ tests_total="$(awk -F'\t' '$2 ~ /(^|\/)tests\// { s += $1 } END { printf "%.0f",
 printf '%8s  %s\n' "$unit" "translation unit"
 if [[ "$top" -gt 0 ]]; then head -n "$top" "$table"; else cat "$table"; fi | awk -F'\t' '{ printf "%8.1f  %s\n", $1, $2 }'
 printf 'build-cost: %d units, %s %s in all (%s in tests/)\n' "$count" "$total" "$unit" "$tests_total"
+test_units_over() {
+  awk -F'\t' -v m="$1" '$2 ~ /(^|\/)tests\// && $2 !~ /compile_fail/ && $1 > m' "$table"
+}
+if [[ -n "$warn" ]]; then
+  over="$(test_units_over "$warn")"
+  if [[ -n "$over" ]]; then
+    echo "build-cost: test units over the $warn $unit target:"
+    echo "$over"
+  else
+    echo "build-cost: every test unit within the $warn $unit target"
+  fi
+fi
 if [[ -n "$max" ]]; then
-  over="$(awk -F'\t' -v m="$max" '$2 ~ /(^|\/)tests\// && $2 !~ /compile_fail/ && $1 > m' "$table")"
+  over="$(test_units_over "$max")"
   if [[ -n "$over" ]]; then
     echo "build-cost: test units over $max $unit:" >&2
     echo "$over" >&2

@@ -23,7 +23,13 @@ using test::Sink;
 
 template <class T>
 class NoAllocation : public ::testing::Test {};
-TYPED_TEST_SUITE(NoAllocation, test::ScalarTypes, test::ScalarNames);
+#ifndef HAMILTON_NO_ALLOCATION_SCALAR_TYPES
+// float and double here; long double in test_no_allocation_filter_long_double.cpp (a unit of its own for compile time; the test
+// names are the same).
+#define HAMILTON_NO_ALLOCATION_SCALAR_TYPES float, double
+#endif
+using NoAllocationScalarTypes = ::testing::Types<HAMILTON_NO_ALLOCATION_SCALAR_TYPES>;
+TYPED_TEST_SUITE(NoAllocation, NoAllocationScalarTypes, test::ScalarNames);
 
 TYPED_TEST(NoAllocation, AttitudeFilterPropagateAndUpdate) {
   using T = TypeParam;

@@ -25,7 +25,13 @@ namespace {
 
 template <class T>
 class Rotation : public test::RotationSetsFixture<T> {};
-TYPED_TEST_SUITE(Rotation, test::ScalarTypes, test::ScalarNames);
+#ifndef HAMILTON_ROTATION_SCALAR_TYPES
+// float and double here; long double in test_rotation_long_double.cpp (a unit of its own for compile time; the test
+// names are the same).
+#define HAMILTON_ROTATION_SCALAR_TYPES float, double
+#endif
+using RotationScalarTypes = ::testing::Types<HAMILTON_ROTATION_SCALAR_TYPES>;
+TYPED_TEST_SUITE(Rotation, RotationScalarTypes, test::ScalarNames);
 
 template <class T>
 Real rel_diff(const V3<T>& a, const V3R& b, Real scale) {

@@ -14,7 +14,7 @@
 // closed form. It has the form of the closed-form Q_d of Trawny & Roumeliotis, "Indirect Kalman
 // Filter for 3D Attitude Estimation", TR 2005-002 (2005), section on the discrete propagation (JPL
 // quaternions there, with an error that is also body-frame); Sola keeps its leading terms
-// (Θ = σ_g² dt I, Ω = σ_b² dt I, Sola 2017 §5.4.3). tests/test_attitude_filter.cpp pins it by quadrature.
+// (Θ = σ_g² dt I, Ω = σ_b² dt I, Sola 2017 §5.4.3). tests/test_attitude_filter_pieces.cpp pins it by quadrature.
 // Direction update: h = R(q)ᵀ r_n, H = [h]× (h(q ⊗ Exp(δθ)) ≈ h + [h]× δθ), Joseph form,
 // injection q ← right_plus(q, δθ̂), reset P ← G P Gᵀ with G = R(Exp(δθ̂))ᵀ = exp(−[δθ̂]×).
 //

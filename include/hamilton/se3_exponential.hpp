@@ -88,7 +88,7 @@ template <class T>
 /// exp(ξ): the rigid transform of the twist ξ = (ρ, φ) (linear first), (exp(φ/2), V(φ) ρ), with
 /// V(φ) ρ = ρ + A φ × ρ + B φ × (φ × ρ) (Sola et al. 2018 eq. 174, Barfoot §7.1.3). The
 /// rotation is from_rotation_vector(φ) (not canonicalised, smooth for every φ).
-/// Accuracy: a few ε from θ = 0 to beyond π (tests/test_rigid_transform.cpp). ξ = 0 gives the
+/// Accuracy: a few ε from θ = 0 to beyond π (tests/test_se3_exponential.cpp). ξ = 0 gives the
 /// identity exactly. NaN/Inf: NaN.
 /// @param xi the twist (any Eigen 6-vector expression)
 /// @return exp(ξ)
