@@ -54,7 +54,7 @@ TYPED_TEST(AccuracyClaimTest, QuaternionMatrixQuaternionRoundTrip) {
     const Quaternion<T> u = test::random_unit_quaternion<T>(rng);
     const Quaternion<T> near_id = (Quaternion<LD>(1, 0, 0, 0) + u.template cast<LD>() * 1e-6L).normalized().template cast<T>();
     const Quaternion<T> near_half =
-        (Quaternion<LD>(0, u.x(), u.y(), u.z()) + Quaternion<LD>(1e-6L, 0, 0, 0)).normalized().template cast<T>();
+        (Quaternion<LD>(LD(0), u.template cast<LD>().vec()) + Quaternion<LD>(1e-6L, 0, 0, 0)).normalized().template cast<T>();
     worst = std::max(worst, std::max(matrix_round_trip_error(near_id), matrix_round_trip_error(near_half)));
   }
   if constexpr (std::is_same_v<T, double>) {
