@@ -32,7 +32,6 @@ void check_geometry(hf::Bytes& b, hf::Mode m) {
     const V v = hf::vec3<T>(b, m);
     body.col(i) = v;
     all_finite = all_finite && v.allFinite();
-    any_zero = any_zero || !(hf::ld(v).squaredNorm() >= hf::LD(std::numeric_limits<T>::min()));
     // Exact-in-long-double images, rounded once: noise-free observations of q.
     ref.col(i) = (rl * hf::ld(v)).template cast<T>();
     src.col(i) = v;
@@ -40,6 +39,11 @@ void check_geometry(hf::Bytes& b, hf::Mode m) {
   }
   if (m != hf::Mode::valid && (b.u8() & 1u)) ref.col(n - 1) = hf::vec3<T>(b, m);  // arbitrary reference
   const bool ref_finite = ref.allFinite();
+  // Documented: only an exactly zero observation or reference is rejected (any other finite
+  // length is normalised after a power-of-two rescaling); a subnormal v can round to a zero image.
+  for (int i = 0; i < n; ++i) {
+    any_zero = any_zero || (body.col(i).array() == T(0)).all() || (ref.col(i).array() == T(0)).all();
+  }
 
   // Wahba / q-method.
   const hamilton::AttitudeEstimate<T> est = hamilton::attitude_from_vectors(body, ref);
@@ -57,7 +61,7 @@ void check_geometry(hf::Bytes& b, hf::Mode m) {
   }
   if (any_zero && all_finite && ref_finite) {
     HAMILTON_FUZZ_CHECK(est.status == hamilton::AttitudeStatus::zero_vector, "attitude_from_vectors",
-                        "(near) zero observation -> zero_vector", "status %d", int(est.status));
+                        "exactly zero observation -> zero_vector", "status %d", int(est.status));
   }
   // Noise-free: q_nb = ±q where the problem is well determined. The eigenvector's error is
   // ~ε/gap: 32ε / relative_gap (the observations' own rounding is ~ε).

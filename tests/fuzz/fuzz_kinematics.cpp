@@ -175,17 +175,21 @@ void check_kinematics(hf::Bytes& b, hf::Mode m) {
     const typename F::StateMatrix before_p = f.covariance();
     const V before_b = f.bias();
     const hamilton::UpdateResult<T> r = f.update_direction(meas, refn, sigma);
-    const bool nonfinite = !meas.allFinite() || !refn.allFinite() || !std::isfinite(sigma * sigma);
-    const T mn = meas.squaredNorm(), rn = refn.squaredNorm();
+    // Documented precedence: non_finite (NaN/Inf in a vector or in σ itself), zero_vector (exactly
+    // zero), then not_positive_definite (σ <= 0, or σ² not a positive normal number).
+    const bool nonfinite = !meas.allFinite() || !refn.allFinite() || !std::isfinite(sigma);
+    const bool zero = (meas.array() == T(0)).all() || (refn.array() == T(0)).all();
+    const T s2 = sigma * sigma;
+    const bool sigma_valid = sigma > T(0) && s2 >= std::numeric_limits<T>::min() && s2 <= std::numeric_limits<T>::max();
     if (nonfinite) {
       HAMILTON_FUZZ_CHECK(r.status == hamilton::UpdateStatus::non_finite, "AttitudeFilter::update_direction",
                           "NaN/Inf argument -> non_finite", "status %d", int(r.status));
-    } else if (!(sigma * sigma > T(0))) {
-      HAMILTON_FUZZ_CHECK(r.status == hamilton::UpdateStatus::not_positive_definite, "AttitudeFilter::update_direction",
-                          "sigma = 0 -> not_positive_definite", "status %d", int(r.status));
-    } else if (std::isfinite(mn) && std::isfinite(rn) && (mn < std::numeric_limits<T>::min() || rn < std::numeric_limits<T>::min())) {
+    } else if (zero) {
       HAMILTON_FUZZ_CHECK(r.status == hamilton::UpdateStatus::zero_vector, "AttitudeFilter::update_direction",
-                          "zero / subnormal-length vector -> zero_vector", "status %d", int(r.status));
+                          "exactly zero vector -> zero_vector", "status %d", int(r.status));
+    } else if (!sigma_valid) {
+      HAMILTON_FUZZ_CHECK(r.status == hamilton::UpdateStatus::not_positive_definite, "AttitudeFilter::update_direction",
+                          "sigma <= 0 or sigma^2 not normal -> not_positive_definite", "status %d", int(r.status));
     }
     if (r.status != hamilton::UpdateStatus::ok) {
       const Quaternion<T> aq = f.attitude();
