@@ -25,8 +25,9 @@ string(REPLACE "-O3" "-O2" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
 # One unit per scalar type, so that they build in parallel (tests/support/eigen_reference.hpp).
 add_library(hamilton_test_references STATIC "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_reference_float.cpp"
                                             "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_reference_double.cpp"
-                                            "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_reference_long_double.cpp")
-target_link_libraries(hamilton_test_references PRIVATE hamilton_warnings PUBLIC Eigen3::Eigen)
+                                            "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_reference_long_double.cpp"
+                                            "${CMAKE_CURRENT_SOURCE_DIR}/support/light_test_registration.cpp")
+target_link_libraries(hamilton_test_references PRIVATE hamilton_warnings PUBLIC Eigen3::Eigen GTest::gtest)
 
 # What every test links and sees: the library, the warnings, GoogleTest, tests/support.
 add_library(hamilton_test_common INTERFACE)

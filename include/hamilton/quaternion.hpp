@@ -639,6 +639,24 @@ template <class A>
   return q * s;
 }
 
+namespace detail {
+/// false, but only when instantiated: the condition of a static_assert that names the fix for a
+/// call that must not compile (an Eigen or Sophus habit).
+template <class...>
+inline constexpr bool kRejected = false;
+}  // namespace detail
+
+/// `q * v` (Eigen's and Sophus' spelling of a rotation) is not defined here: a quaternion acts on
+/// a vector by the sandwich q v q*, which is rotate(q, v). Using it is a compile error whose
+/// message names rotate (rotation.hpp) and Quaternion<T>::pure(v), instead of the ~140 lines of
+/// Eigen's scalar-product candidates.
+template <class A, class VectorDerived>
+auto operator*(const QuaternionBase<A>&, const Eigen::MatrixBase<VectorDerived>&) noexcept {  // auto: the message comes first
+  static_assert(detail::kRejected<A, VectorDerived>,
+                "hamilton: q * v is not a rotation; use rotate(q, v) (hamilton/rotation.hpp), or "
+                "q * Quaternion<T>::pure(v) for the product with the pure quaternion (0, v)");
+}
+
 /// Division by a scalar, q / s (s = 0: IEEE ±Inf/NaN, no check).
 /// @param q the quaternion.
 /// @param s the scalar divisor.

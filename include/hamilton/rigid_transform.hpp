@@ -192,6 +192,17 @@ class RigidTransform : public RigidTransformBase<RigidTransform<T>> {
   RigidTransform(const RigidTransformBase<Other>& other) noexcept  // NOLINT(google-explicit-constructor)
       : RigidTransform(other.rotation(), other.translation()) {}
 
+  /// Not a conversion: `RigidTransform(iso)` from an Eigen::Isometry3 / Affine3 is a compile
+  /// error that names from_eigen (unchecked) and checked_from_eigen (an Isometry3 does not
+  /// guarantee that its linear part is a rotation).
+  template <class S, int Mode, int Options>
+  RigidTransform(const Eigen::Transform<S, 3, Mode, Options>&) noexcept  // NOLINT(google-explicit-constructor)
+      : RigidTransform() {
+    static_assert(detail::kRejected<S>,
+                  "hamilton: RigidTransform(iso) is not a conversion; use from_eigen(iso), or "
+                  "checked_from_eigen(iso) to check that the linear part is a rotation");
+  }
+
   /// The identity transform.
   /// @return (1, 0)
   [[nodiscard]] static constexpr RigidTransform identity() noexcept { return RigidTransform(); }
@@ -248,6 +259,15 @@ template <class Derived>
 template <class Other>
 Derived& RigidTransformBase<Derived>::operator*=(const RigidTransformBase<Other>& other) noexcept {
   return derived() = *this * other;
+}
+
+/// `T * p` (Eigen's Isometry3 and Sophus' spelling) is not defined here: a compile error whose
+/// message names transform(T, p) and transform_points(T, points).
+template <class A, class MatrixDerived>
+auto operator*(const RigidTransformBase<A>&, const Eigen::MatrixBase<MatrixDerived>&) noexcept {  // auto: the message comes first
+  static_assert(detail::kRejected<A, MatrixDerived>,
+                "hamilton: T * p is not defined; use transform(T, p) for a point (R p + t), "
+                "rotate(T.rotation(), v) for a direction, transform_points(T, points) for a 3xN set");
 }
 
 /// The point p_b in frame a: p_a = R(q) p_b + t (rotate()'s fast form plus t).

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "light_test_registration.hpp"  // TEST / TYPED_TEST with the registration compiled once
+
 #include <cstdint>
 #include <cstdlib>
 #include <limits>

@@ -78,3 +78,7 @@ hamilton_expect_compile_error(batch_rates_view_update_increments 31 "update_incr
 # 83 lines of Eigen internals.
 hamilton_expect_compile_error(filter_propagate_float_rate 50 "mixed scalar types; use cast<T>")
 hamilton_expect_compile_error(filter_update_float_direction 51 "mixed scalar types; use cast<T>")
+# Eigen and Sophus habits (issue 17, point 18): one message naming the function to call.
+hamilton_expect_compile_error(quaternion_times_vector 52 "q \\* v is not a rotation; use rotate\\(q, v\\)")
+hamilton_expect_compile_error(transform_times_point 53 "T \\* p is not defined; use transform\\(T, p\\)")
+hamilton_expect_compile_error(rigid_transform_from_isometry 54 "RigidTransform\\(iso\\) is not a conversion; use from_eigen\\(iso\\)")

@@ -59,6 +59,13 @@ int main() {
                                           hamilton::GyroNoise<double>{1e-3, 1e-5});
   filter.propagate(Eigen::Vector3f(0.1F, 0.0F, 0.0F).cast<double>(), 0.01);  // the fix the message names
   sink += filter.update_direction(Eigen::Vector3f(0.0F, 0.0F, 1.0F).cast<double>(), Eigen::Vector3d::UnitZ(), 0.01).nis;
+  // Eigen / Sophus habits and the functions their messages name (issue 17, point 18).
+  const Eigen::Vector3d vd(1.0, 2.0, 3.0);
+  sink += hamilton::rotate(qd.normalized(), vd).x() + (qd * hamilton::Quaternion<double>::pure(vd)).w();
+  const hamilton::RigidTransform<double> pose(qd.normalized(), vd);
+  sink += hamilton::transform(pose, vd).x();
+  const Eigen::Isometry3d iso = Eigen::Isometry3d::Identity();
+  sink += hamilton::from_eigen(iso).translation().x();
 #elif HAMILTON_COMPILE_FAIL_CASE == 1
   read_only = qd;  // assigning through QuaternionMap<const double>
 #elif HAMILTON_COMPILE_FAIL_CASE == 2
@@ -123,6 +130,16 @@ int main() {
   hamilton::AttitudeFilter<double> filter(qd, hamilton::AttitudeFilter<double>::diagonal_covariance(0.1, 0.01),
                                           hamilton::GyroNoise<double>{1e-3, 1e-5});
   sink += filter.update_direction(Eigen::Vector3f(0.0F, 0.0F, 1.0F), Eigen::Vector3d::UnitZ(), 0.01).nis;
+#elif HAMILTON_COMPILE_FAIL_CASE == 52
+  const Eigen::Vector3d v = qd.normalized() * Eigen::Vector3d(1.0, 2.0, 3.0);  // Eigen's q * v
+  sink += v.x();
+#elif HAMILTON_COMPILE_FAIL_CASE == 53
+  const hamilton::RigidTransform<double> pose(qd.normalized(), Eigen::Vector3d(1.0, 2.0, 3.0));
+  const Eigen::Vector3d p = pose * Eigen::Vector3d(1.0, 0.0, 0.0);  // Sophus' T * p
+  sink += p.x();
+#elif HAMILTON_COMPILE_FAIL_CASE == 54
+  const hamilton::RigidTransform<double> pose(Eigen::Isometry3d::Identity());  // a conversion in Eigen's habit
+  sink += pose.translation().x();
 #else
 #error "unknown HAMILTON_COMPILE_FAIL_CASE"
 #endif
