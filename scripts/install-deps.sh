@@ -6,6 +6,7 @@
 #
 #   bash scripts/install-deps.sh                   # the required packages
 #   bash scripts/install-deps.sh --ci              # and those of the CI stages (.ci/run)
+#   bash scripts/install-deps.sh --plot            # and Debian's matplotlib, for the figures only
 #   bash scripts/install-deps.sh --optional ccache # also try these; never fails because of them
 set -euo pipefail
 
@@ -21,11 +22,18 @@ required=(
 # Doxygen for the API reference, the aarch64 cross compiler and qemu-user for the NEON stage,
 # clang's runtime (libFuzzer, the sanitizers) for the fuzz stage.
 ci_only=(libglm-dev doxygen g++-aarch64-linux-gnu qemu-user-static libclang-rt-14-dev)
+# What only the figures need (scripts/plot_runner.py, run by /usr/bin/python3): nothing else
+# depends on matplotlib.
+plot_only=(python3-matplotlib)
 optional=()
-if [[ "${1:-}" == "--ci" ]]; then
+plot=0
+while [[ "${1:-}" == "--ci" || "${1:-}" == "--plot" ]]; do
+  case "$1" in
+    --ci) required+=("${ci_only[@]}") ;;
+    --plot) required+=("${plot_only[@]}") plot=1 ;;
+  esac
   shift
-  required+=("${ci_only[@]}")
-fi
+done
 if [[ "${1:-}" == "--optional" ]]; then
   shift
   optional=("$@")
@@ -84,7 +92,7 @@ apt_update() {
 
 apt_install() {
   quietly "${sudo_cmd[@]}" env DEBIAN_FRONTEND=noninteractive \
-    apt-get install -y -qq --no-install-recommends "$@"
+    apt-get -o DPkg::Lock::Timeout=600 install -y -qq --no-install-recommends "$@"
 }
 
 need_root_or_sudo() {
@@ -137,5 +145,10 @@ if [[ ! -x "$colcon_bin" ]]; then
 fi
 if ! /usr/bin/python3 -c 'import colcon_core, colcon_cmake, colcon_ros, colcon_test_result' 2>/dev/null; then
   log "colcon's extensions do not import with /usr/bin/python3"
+  exit 1
+fi
+# The figures are drawn by Debian's Python, whatever python3 is first on PATH (pyenv lacks matplotlib).
+if [[ "$plot" -eq 1 ]] && ! /usr/bin/python3 -c 'import matplotlib' 2>/dev/null; then
+  log "matplotlib does not import with /usr/bin/python3"
   exit 1
 fi
