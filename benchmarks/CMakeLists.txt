@@ -26,7 +26,8 @@ endforeach()
 # attitude_loop/, one concern a file; tests/support/ holds coning_oracle.hpp, the analytic coning truth
 # shared with tests/test_coning.cpp.
 add_executable(attitude_loop attitude_loop/main.cpp)
-target_include_directories(attitude_loop PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/attitude_loop" "${PROJECT_SOURCE_DIR}/tests/support")
+target_include_directories(attitude_loop PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/attitude_loop" "${CMAKE_CURRENT_SOURCE_DIR}"
+  "${PROJECT_SOURCE_DIR}/tests/support")
 target_link_libraries(attitude_loop PRIVATE hamilton::hamilton hamilton_warnings)
 
 # GLM's headers as system headers: its code is not held to hamilton's warning flags.
@@ -37,4 +38,10 @@ endif()
 # SO(3) sampling runner (covering radius, min separation, generation time per method; --quick,
 # --json FILE): its own main, no Google Benchmark.
 add_executable(so3_sampling so3_sampling.cpp)
+target_include_directories(so3_sampling PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(so3_sampling PRIVATE hamilton::hamilton hamilton_warnings)
+
+# The build type in the JSON of the programs that write one (machine.hpp), for the figures' captions.
+foreach(target IN ITEMS attitude_loop so3_sampling bench_attitude_batch)
+  target_compile_definitions(${target} PRIVATE "HAMILTON_BENCH_BUILD_TYPE=\"$<CONFIG>\"")
+endforeach()

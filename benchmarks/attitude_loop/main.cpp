@@ -38,13 +38,13 @@ int run(const Options& o) {
       return 1;
     }
   }
+  const Machine m = describe_machine();  // first: its date is the run's start
   const std::size_t samples = static_cast<std::size_t>(std::llround(static_cast<long double>(o.duration_s) * kRateHz));
   const Inputs<T> in = make_inputs<T>(samples);
   const std::vector<MethodResult> rs = run_methods(in, o.repeats);
   PacedResult paced;
   if (o.paced_s > 0.0) paced = run_paced(in, o.paced_s, o.spin_us);
   const std::vector<Target> ts = evaluate_targets(rs, paced);
-  const Machine m = describe_machine();
   if (o.json_path != "-") print_table(o, samples, rs, paced, ts, m);
   if (json != nullptr && !write_json(json, o, samples, rs, paced, ts, m)) {
     std::fprintf(stderr, "attitude_loop: cannot write %s: %s\n", o.json_path.c_str(), std::strerror(errno));

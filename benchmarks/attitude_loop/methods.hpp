@@ -2,6 +2,7 @@
 // attitude_loop: the integration methods under test, their timed pass, their accuracy pass, and the
 // interleaved run over all of them.
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <functional>
@@ -130,7 +131,18 @@ struct Accuracy {
   double max_error_rad = 0.0;
   double drift_rad_s = std::nan("");
   double max_norm_error = 0.0;
+  std::vector<double> error_t_s, error_rad;  // the error angle over time, every error_stride() samples
 };
+
+/// About this many points of each method's error over time are kept (for the figures).
+constexpr std::size_t kErrorPoints = 3000;
+
+/// The samples between two kept error points: a multiple of 6, so that the 1-, 2- and 3-sample
+/// methods are all recorded at the same instants.
+std::size_t error_stride(std::size_t samples) {
+  const std::size_t per_point = (samples + kErrorPoints - 1) / kErrorPoints;
+  return std::max<std::size_t>(6, (per_point + 5) / 6 * 6);
+}
 
 /// The nav-frame error rotation vector of q against the truth, log(q ⊗ q_true*) · 2.
 Vector3<long double> error_vector(const Quaternion<long double>& q, const Quaternion<long double>& truth) {
@@ -157,6 +169,7 @@ Accuracy measure_accuracy(const Inputs<T>& in) {
   m.reset(in.q0);
   const std::size_t n = (in.size() / Method::kSamples) * Method::kSamples;
   const auto [i1, i2] = drift_instants(in.size());
+  const std::size_t stride = error_stride(in.size());
   Vector3<long double> e1 = Vector3<long double>::Zero(), e2 = Vector3<long double>::Zero();
   Accuracy a;
   for (std::size_t k = 0; k < n; k += Method::kSamples) {
@@ -171,6 +184,10 @@ Accuracy measure_accuracy(const Inputs<T>& in) {
     a.max_norm_error = std::max(a.max_norm_error, static_cast<double>(std::fabs(q.norm() - 1.0L)));
     if (done == i1) e1 = e;
     if (done == i2) e2 = e;
+    if (done % stride == 0) {
+      a.error_t_s.push_back(static_cast<double>(static_cast<long double>(done) * kSampleInterval));
+      a.error_rad.push_back(angle);
+    }
   }
   if (i2 > i1) {
     a.drift_rad_s = static_cast<double>((e2 - e1).norm() / (static_cast<long double>(i2 - i1) * kSampleInterval));

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <pthread.h>
@@ -21,6 +22,18 @@ namespace attitude_loop {
 
 using hamilton::AttitudeLoop;
 
+/// Why a period's deadline was missed, as run_paced classifies it.
+enum class Miss : std::uint8_t {
+  none = 0,         // the update completed within its period
+  woke_late = 1,    // compute ≤ one period: the wake-up came late (the platform)
+  over_budget = 2,  // compute > one period (the update, or a preemption inside it)
+};
+
+/// The compute-time histogram's bins: 10 ns to 10 ms, 40 a decade.
+inline constexpr double kHistogramFirstEdgeNs = 10.0;
+inline constexpr int kHistogramDecades = 6;
+inline constexpr int kHistogramBinsPerDecade = 40;
+
 struct PacedResult {
   bool ran = false;
   double seconds = 0.0;
@@ -32,6 +45,11 @@ struct PacedResult {
   std::size_t missed_over_budget = 0;   // misses with compute > one period (the update, or a preemption inside it)
   Percentiles compute_ns;
   Percentiles wakeup_late_us;
+  LogHistogram compute_histogram_ns;
+  // One entry per period, in order: the wake-up's lateness past the deadline, the compute time
+  // (wake-up to done, one clock read included), and the miss with its cause.
+  std::vector<std::int64_t> late_per_period_ns, compute_per_period_ns;
+  std::vector<Miss> miss_per_period;
   bool sched_fifo = false;
   int priority = 0;
   bool mlockall = false;
@@ -82,6 +100,7 @@ PacedResult run_paced(const Inputs<T>& in, double seconds, double spin_us) {
   const std::size_t n = static_cast<std::size_t>(std::llround(static_cast<long double>(seconds) * kRateHz));
   r.updates = n;
   std::vector<std::int64_t> compute(n, 0), late(n, 0);  // allocated and touched before locking
+  std::vector<Miss> miss(n, Miss::none);
 
   // The cost of one clock read, for reading the compute times (they include one).
   {
@@ -141,10 +160,13 @@ PacedResult run_paced(const Inputs<T>& in, double seconds, double spin_us) {
     if (missed) {
       ++r.deadline_misses;
       if (!previous_missed) ++r.miss_episodes;
-      if (compute[i] > period_ns)
+      if (compute[i] > period_ns) {
         ++r.missed_over_budget;
-      else
+        miss[i] = Miss::over_budget;
+      } else {
         ++r.missed_woke_late;
+        miss[i] = Miss::woke_late;
+      }
     }
     previous_missed = missed;
   }
@@ -155,6 +177,10 @@ PacedResult run_paced(const Inputs<T>& in, double seconds, double spin_us) {
   if (r.pinned_cpu >= 0) sched_setaffinity(0, sizeof old_affinity, &old_affinity);
   if (r.mlockall) ::munlockall();
 
+  r.compute_histogram_ns = log_histogram(compute, kHistogramFirstEdgeNs, kHistogramDecades, kHistogramBinsPerDecade);
+  r.late_per_period_ns = late;  // copies: percentiles() sorts
+  r.compute_per_period_ns = compute;
+  r.miss_per_period = std::move(miss);
   r.compute_ns = percentiles(compute, 1.0);
   r.wakeup_late_us = percentiles(late, 1e-3);
   return r;

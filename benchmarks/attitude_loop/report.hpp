@@ -1,68 +1,23 @@
 #pragma once
-// attitude_loop: the machine description, the targets, and the outputs (table, JSON, CSV).
+// attitude_loop: the targets and the outputs (table, JSON, CSV); the machine is machine.hpp's.
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <string>
 #include <vector>
 
-#include <sys/utsname.h>
-#include <unistd.h>
-
+#include "machine.hpp"
 #include "methods.hpp"
 #include "options.hpp"
 #include "paced.hpp"
 
 namespace attitude_loop {
 
-struct Machine {
-  std::string cpu = "unknown";
-  long cpus = 0;
-  std::string kernel = "unknown";
-  std::string compiler;
-  std::string build;
-};
-
-Machine describe_machine() {
-  Machine m;
-  if (std::FILE* f = std::fopen("/proc/cpuinfo", "r")) {
-    char line[512];
-    while (std::fgets(line, sizeof line, f) != nullptr) {
-      if (std::strncmp(line, "model name", 10) == 0) {
-        const char* colon = std::strchr(line, ':');
-        if (colon != nullptr) {
-          std::string s = colon + 1;
-          while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.erase(s.begin());
-          while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-          m.cpu = s;
-        }
-        break;
-      }
-    }
-    std::fclose(f);
-  }
-  m.cpus = sysconf(_SC_NPROCESSORS_ONLN);
-  utsname u{};
-  if (uname(&u) == 0) m.kernel = std::string(u.sysname) + " " + u.release;
-#if defined(__clang__)
-  m.compiler = std::string("clang++ ") + __clang_version__;
-#elif defined(__GNUC__)
-  m.compiler = std::string("g++ ") + __VERSION__;
-#else
-  m.compiler = "unknown compiler";
-#endif
-#if defined(__OPTIMIZE__) && defined(NDEBUG)
-  m.build = "optimised, NDEBUG";
-#elif defined(__OPTIMIZE__)
-  m.build = "optimised, assertions on";
-#else
-  m.build = "NOT OPTIMISED (timings meaningless; build with -DCMAKE_BUILD_TYPE=Release)";
-#endif
-  while (!m.compiler.empty() && m.compiler.back() == ' ') m.compiler.pop_back();
-  return m;
-}
+using hamilton_bench::describe_machine;
+using hamilton_bench::json_string;
+using hamilton_bench::Machine;
 
 struct Target {
   std::string name;   // e.g. "exponential <= 0.5x eigen"
@@ -208,28 +163,45 @@ void print_table(const Options& o, std::size_t samples, const std::vector<Method
               m.compiler.c_str(), m.build.c_str());
 }
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 std::string json_number(double v) {
   if (!std::isfinite(v)) return "null";
   char buf[40];
   std::snprintf(buf, sizeof buf, "%.9g", v);
   return buf;
+}
+
+/// v as a JSON array, each element printed with `fmt` (non-finite values as null).
+std::string json_array(const std::vector<double>& v, const char* fmt) {
+  std::string s = "[";
+  char buf[40];
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i > 0) s += ", ";
+    if (std::isfinite(v[i])) {
+      std::snprintf(buf, sizeof buf, fmt, v[i]);
+      s += buf;
+    } else {
+      s += "null";
+    }
+  }
+  return s + "]";
+}
+
+template <class Int>
+std::string json_int_array(const std::vector<Int>& v) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (i > 0) s += ",";
+    s += std::to_string(static_cast<long long>(v[i]));
+  }
+  return s + "]";
+}
+
+std::string json_histogram(const LogHistogram& h) {
+  std::vector<double> edges;
+  for (std::size_t i = 0; i <= h.counts.size(); ++i) edges.push_back(h.edge(i));
+  return "{\"bins_per_decade\": " + std::to_string(h.bins_per_decade) + ", \"below\": " + std::to_string(h.below) +
+         ", \"above\": " + std::to_string(h.above) + ",\n             \"edges\": " + json_array(edges, "%.6g") +
+         ",\n             \"counts\": " + json_int_array(h.counts) + "}";
 }
 
 std::string json_percentiles(const Percentiles& p, bool with_p999) {
@@ -263,7 +235,10 @@ bool write_json(std::FILE* out, const Options& o, std::size_t samples, const std
          ", \"drift_theory_deg_per_h\": " + json_number(deg_per_h(r.theory.exact)) +
          ", \"drift_small_angle_deg_per_h\": " + json_number(deg_per_h(r.theory.small_angle)) +
          ", \"input\": " + json_string(r.input) +
-         ", \"samples_per_update\": " + std::to_string(r.samples_per_update) + "}";
+         ", \"samples_per_update\": " + std::to_string(r.samples_per_update) +
+         ",\n              \"error_series\": {\"stride_samples\": " + std::to_string(error_stride(samples)) +
+         ", \"t_s\": " + json_array(r.accuracy.error_t_s, "%.9g") +
+         ",\n                              \"error_rad\": " + json_array(r.accuracy.error_rad, "%.6g") + "}}";
   }
   j += "],\n";
   if (paced.ran) {
@@ -278,7 +253,13 @@ bool write_json(std::FILE* out, const Options& o, std::size_t samples, const std
          ", \"wakeup_late_us\": " + json_percentiles(paced.wakeup_late_us, false) +
          ",\n           \"sched_fifo\": " + (paced.sched_fifo ? "true" : "false") +
          ", \"priority\": " + std::to_string(paced.priority) + ", \"mlockall\": " + (paced.mlockall ? "true" : "false") +
-         ", \"clock_overhead_ns\": " + json_number(paced.clock_overhead_ns) + "},\n";
+         ", \"clock_overhead_ns\": " + json_number(paced.clock_overhead_ns) +
+         ",\n           \"period_ns\": " + json_number(1e9 / static_cast<double>(kRateHz)) +
+         ",\n           \"compute_histogram_ns\": " + json_histogram(paced.compute_histogram_ns) +
+         ",\n           \"miss_codes\": {\"0\": \"met\", \"1\": \"woke late (platform)\", \"2\": \"compute over budget\"}" +
+         ",\n           \"per_period\": {\"late_ns\": " + json_int_array(paced.late_per_period_ns) +
+         ",\n                          \"compute_ns\": " + json_int_array(paced.compute_per_period_ns) +
+         ",\n                          \"miss\": " + json_int_array(paced.miss_per_period) + "}},\n";
   } else {
     j += " \"paced\": null,\n";
   }
@@ -290,9 +271,8 @@ bool write_json(std::FILE* out, const Options& o, std::size_t samples, const std
          ", \"pass\": " + (t.evaluated ? (t.pass ? "true" : "false") : "null") + "}";
   }
   j += "],\n";
-  j += " \"machine\": {\"cpu\": " + json_string(m.cpu) + ", \"cpus\": " + std::to_string(m.cpus) +
-       ", \"kernel\": " + json_string(m.kernel) + ", \"compiler\": " + json_string(m.compiler) +
-       ", \"build\": " + json_string(m.build) + ", \"repeats\": " + std::to_string(o.repeats) + "}}\n";
+  j += " \"machine\": {" + hamilton_bench::machine_json_members(m) + ", \"repeats\": " + std::to_string(o.repeats) +
+       "}}\n";
 
   const bool ok = std::fputs(j.c_str(), out) >= 0;
   return (out == stdout ? std::fflush(out) == 0 : std::fclose(out) == 0) && ok;

@@ -67,4 +67,34 @@ Percentiles percentiles(std::vector<std::int64_t>& v, double scale) {
   return p;
 }
 
+/// Counts of v in logarithmic bins: bin i holds [first_edge·10^(i/per_decade),
+/// first_edge·10^((i+1)/per_decade)); `below` and `above` count what falls outside all bins, so
+/// that the counts sum to v.size().
+struct LogHistogram {
+  double first_edge = 0.0;
+  int bins_per_decade = 0;
+  std::vector<std::size_t> counts;
+  std::size_t below = 0, above = 0;
+  double edge(std::size_t i) const {
+    return first_edge * std::pow(10.0, static_cast<double>(i) / static_cast<double>(bins_per_decade));
+  }
+};
+
+LogHistogram log_histogram(const std::vector<std::int64_t>& v, double first_edge, int decades, int per_decade) {
+  LogHistogram h;
+  h.first_edge = first_edge;
+  h.bins_per_decade = per_decade;
+  h.counts.assign(static_cast<std::size_t>(decades * per_decade), 0);
+  for (const std::int64_t x : v) {
+    const double bin = std::floor(static_cast<double>(per_decade) * std::log10(static_cast<double>(x) / first_edge));
+    if (x <= 0 || bin < 0.0)
+      ++h.below;
+    else if (bin >= static_cast<double>(h.counts.size()))
+      ++h.above;
+    else
+      ++h.counts[static_cast<std::size_t>(bin)];
+  }
+  return h;
+}
+
 }  // namespace attitude_loop
