@@ -11,7 +11,9 @@
 //
 // Each figure is the median over repetitions of (time of a repetition) / (updates in it), in
 // thread CPU time (wall time for the two-thread scaling, against one thread's wall time).
-// Run: bench_attitude_batch [--quick]
+// Run: bench_attitude_batch [--quick] [--sweep] [--json FILE]
+//   --sweep: N = 1, 2, 4, …, 65536 instead of 1, 16, 1024, 10⁶ (the figure's x axis);
+//   --json:  also write every row, both scalars, and the machine as JSON.
 
 #include <algorithm>
 #include <chrono>
@@ -29,6 +31,7 @@
 
 #include "hamilton/attitude_batch.hpp"
 #include "hamilton/quaternion_loop.hpp"
+#include "machine.hpp"
 
 namespace {
 
@@ -138,20 +141,42 @@ struct Inputs {
   }
 };
 
+/// One N's figures (ns per attitude update; speedup 0 when not measured).
+struct Row {
+  std::size_t n = 0;
+  double batch_ns = 0.0, scalar_ns = 0.0, gbps = 0.0, two_thread_speedup = 0.0;
+};
+
+/// One scalar type's results.
+struct TypeResult {
+  std::string scalar;
+  std::size_t lanes = 1;
+  double bound_ns = 0.0;
+  std::vector<Row> rows;
+};
+
 template <class T>
-void run(const char* type, bool quick, double bandwidth_gbps) {
-  const T dt = T(1e-4);
-  const double bound = arithmetic_bound_ns<T>(quick ? 5 : 21);
-  std::printf("\n%s: arithmetic bound (33 mul + 22 add per update, %zu lanes): %.3f ns/update\n", type,
+constexpr std::size_t batch_lanes() {
 #if defined(HAMILTON_BATCH_SIMD)
-              hamilton::detail::VectorLanes<T>::width,
+  return hamilton::detail::VectorLanes<T>::width;
 #else
-              std::size_t{1},
+  return 1;
 #endif
-              bound);
+}
+
+template <class T>
+TypeResult run(const char* type, bool quick, double bandwidth_gbps, const std::vector<std::size_t>& sizes) {
+  const T dt = T(1e-4);
+  TypeResult result;
+  result.scalar = type;
+  result.lanes = batch_lanes<T>();
+  const double bound = arithmetic_bound_ns<T>(quick ? 5 : 21);
+  result.bound_ns = bound;
+  std::printf("\n%s: arithmetic bound (33 mul + 22 add per update, %zu lanes): %.3f ns/update\n", type,
+              result.lanes, bound);
   std::printf("%10s %12s %12s %10s %10s %10s %12s\n", "N", "batch ns", "scalar ns", "scalar/b", "b/bound",
               "GB/s", "2 threads x");
-  for (std::size_t n : {std::size_t{1}, std::size_t{16}, std::size_t{1024}, std::size_t{1000000}}) {
+  for (const std::size_t n : sizes) {
     const Inputs<T> in(n);
     // Enough updates per repetition to time (~1e6 attitude updates, at least one pass).
     const std::size_t passes = std::max<std::size_t>(1, (quick ? 200000 : 2000000) / n);
@@ -215,23 +240,62 @@ void run(const char* type, bool quick, double bandwidth_gbps) {
     const double gbps = bytes / tb;         // bytes per ns = GB/s
     std::printf("%10zu %12.3f %12.3f %10.2f %10.2f %10.2f %12s\n", n, tb, ts, ts / tb, tb / bound, gbps,
                 speedup > 0 ? (std::to_string(speedup).substr(0, 4) + "x").c_str() : "-");
+    result.rows.push_back({n, tb, ts, gbps, speedup});
   }
   std::printf("(GB/s: the batch's traffic, %zu bytes per update, against the triad's %.1f GB/s)\n",
               11 * sizeof(T), bandwidth_gbps);
+  return result;
+}
+
+bool write_json(const char* path, const std::vector<TypeResult>& types, bool quick, double bandwidth_gbps,
+                const hamilton_bench::Machine& machine) {
+  std::FILE* f = std::fopen(path, "w");
+  if (f == nullptr) return false;
+  std::fprintf(f, "{\"benchmark\": \"bench_attitude_batch\", \"quick\": %s, \"unit\": \"ns per attitude update\",\n",
+               quick ? "true" : "false");
+  std::fprintf(f, " \"timing\": \"thread CPU time, median of the repetitions\", \"triad_gbps\": %.4g,\n", bandwidth_gbps);
+  std::fprintf(f, " \"machine\": {%s},\n \"types\": [", hamilton_bench::machine_json_members(machine).c_str());
+  for (std::size_t t = 0; t < types.size(); ++t) {
+    const TypeResult& r = types[t];
+    std::fprintf(f, "%s{\"scalar\": \"%s\", \"lanes\": %zu, \"arithmetic_bound_ns\": %.6g, \"rows\": [", t == 0 ? "" : ",\n  ",
+                 r.scalar.c_str(), r.lanes, r.bound_ns);
+    for (std::size_t i = 0; i < r.rows.size(); ++i) {
+      const Row& w = r.rows[i];
+      std::fprintf(f, "%s\n    {\"n\": %zu, \"batch_ns\": %.6g, \"scalar_ns\": %.6g, \"batch_gbps\": %.4g", i == 0 ? "" : ",",
+                   w.n, w.batch_ns, w.scalar_ns, w.gbps);
+      if (w.two_thread_speedup > 0) std::fprintf(f, ", \"two_thread_speedup\": %.4g", w.two_thread_speedup);
+      std::fprintf(f, "}");
+    }
+    std::fprintf(f, "]}");
+  }
+  std::fprintf(f, "]}\n");
+  return std::fclose(f) == 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   bool quick = false;
+  bool sweep = false;
+  const char* json = nullptr;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--quick") == 0) {
       quick = true;
+    } else if (std::strcmp(argv[i], "--sweep") == 0) {
+      sweep = true;
+    } else if (std::strcmp(argv[i], "--json") == 0 && i + 1 < argc) {
+      json = argv[++i];
     } else {
-      std::fprintf(stderr, "usage: %s [--quick]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--quick] [--sweep] [--json FILE]\n", argv[0]);
       return std::strcmp(argv[i], "--help") == 0 ? 0 : 2;
     }
   }
+  std::vector<std::size_t> sizes = {1, 16, 1024, 1000000};
+  if (sweep) {
+    sizes.clear();
+    for (std::size_t n = 1; n <= 65536; n *= 2) sizes.push_back(n);
+  }
+  const hamilton_bench::Machine machine = hamilton_bench::describe_machine();
   std::printf("compiler %s%s%s%s\n", __VERSION__,
 #if defined(__AVX512F__)
               " AVX-512F",
@@ -251,7 +315,10 @@ int main(int argc, char** argv) {
   );
   const double bw = triad_gbps(quick ? (1u << 22) : (1u << 24), quick ? 3 : 11);
   std::printf("memory bandwidth (triad, 3 x %d MiB): %.1f GB/s\n", quick ? 32 : 128, bw);
-  run<float>("float", quick, bw);
-  run<double>("double", quick, bw);
+  const std::vector<TypeResult> types = {run<float>("float", quick, bw, sizes), run<double>("double", quick, bw, sizes)};
+  if (json != nullptr && !write_json(json, types, quick, bw, machine)) {
+    std::fprintf(stderr, "bench_attitude_batch: cannot write %s\n", json);
+    return 1;
+  }
   return 0;
 }

@@ -10,11 +10,13 @@
 //   * min sep: min_separation, exact (all pairs up to 2048 rotations, the cell grid above);
 //   * bound: covering_radius_lower_bound(N), the volume bound no set of N rotations can beat
 //     (covering ≥ bound, min sep ≤ 2·bound).
-// --json FILE writes the same rows as JSON; --quick (CI smoke) stops at N = 10⁴ and level 2 with
-// 10⁴ probes.
+// --json FILE writes the same rows as JSON (each with its family: random, super_fibonacci,
+// hopf_grid, group), the machine, and the volume bound at 4 N a decade from 10 to the largest N
+// (the figure's curve); --quick (CI smoke) stops at N = 10⁴ and level 2 with 10⁴ probes.
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <cstdint>
 #include <cstdio>
@@ -25,6 +27,7 @@
 #include <vector>
 
 #include "hamilton/sampling.hpp"
+#include "machine.hpp"
 
 namespace {
 
@@ -36,6 +39,8 @@ constexpr std::uint64_t kProbeSeed = 424242u;     // the covering-radius probes
 
 struct Row {
   std::string method;
+  std::string family;  // random, super_fibonacci, hopf_grid or group
+  int level = -1;      // the Hopf grid's level
   std::size_t n = 0;
   double ns_median = 0, ns_min = 0, ns_max = 0;
   double covering = 0, exact_covering = -1, min_sep = 0, bound = 0;
@@ -82,20 +87,32 @@ void print_row(const Row& r) {
   std::fflush(stdout);
 }
 
-void write_json(const char* path, const std::vector<Row>& rows, std::size_t probes, bool quick) {
+void write_json(const char* path, const std::vector<Row>& rows, std::size_t probes, bool quick, std::size_t max_n,
+                const hamilton_bench::Machine& machine) {
   FILE* f = std::fopen(path, "w");
   if (!f) {
     std::fprintf(stderr, "so3_sampling: cannot write %s\n", path);
     std::exit(1);
   }
-  std::fprintf(f, "{\n  \"probes\": %zu,\n  \"probe_seed\": %llu,\n  \"random_seed\": %llu,\n  \"quick\": %s,\n  \"rows\": [\n", probes,
+  std::fprintf(f, "{\n  \"probes\": %zu,\n  \"probe_seed\": %llu,\n  \"random_seed\": %llu,\n  \"quick\": %s,\n", probes,
                static_cast<unsigned long long>(kProbeSeed), static_cast<unsigned long long>(kRandomSeed), quick ? "true" : "false");
+  std::fprintf(f, "  \"machine\": {%s},\n", hamilton_bench::machine_json_members(machine).c_str());
+  // The volume bound as a curve: N = 10^(k/4), rounded, from 10 to max_n.
+  std::fprintf(f, "  \"volume_bound_curve\": [");
+  for (int k = 4;; ++k) {
+    const auto n = static_cast<std::size_t>(std::llround(std::pow(10.0, k / 4.0)));
+    if (n > max_n) break;
+    std::fprintf(f, "%s{\"n\": %zu, \"volume_bound\": %.8g}", k == 4 ? "" : ", ", n,
+                 hamilton::covering_radius_lower_bound<double>(n));
+  }
+  std::fprintf(f, "],\n  \"rows\": [\n");
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const Row& r = rows[i];
     std::fprintf(f,
-                 "    {\"method\": \"%s\", \"n\": %zu, \"gen_ns_per_rotation_median\": %.4g, \"gen_ns_min\": %.4g, "
-                 "\"gen_ns_max\": %.4g, \"covering_radius_estimate\": %.8g, ",
-                 r.method.c_str(), r.n, r.ns_median, r.ns_min, r.ns_max, r.covering);
+                 "    {\"method\": \"%s\", \"family\": \"%s\", \"n\": %zu, \"gen_ns_per_rotation_median\": %.4g, "
+                 "\"gen_ns_min\": %.4g, \"gen_ns_max\": %.4g, \"covering_radius_estimate\": %.8g, ",
+                 r.method.c_str(), r.family.c_str(), r.n, r.ns_median, r.ns_min, r.ns_max, r.covering);
+    if (r.level >= 0) std::fprintf(f, "\"level\": %d, ", r.level);
     if (r.exact_covering >= 0) std::fprintf(f, "\"covering_radius_exact\": %.10g, ", r.exact_covering);
     std::fprintf(f, "\"min_separation\": %.8g, \"volume_bound\": %.8g, \"measure_seconds\": %.3g}%s\n", r.min_sep, r.bound,
                  r.measure_seconds, i + 1 < rows.size() ? "," : "");
@@ -128,6 +145,7 @@ int main(int argc, char** argv) {
   if (probes == 0) probes = quick ? 10000 : 100000;
   const std::size_t max_n = quick ? 10000 : 1000000;
   const int max_level = quick ? 2 : 3;
+  const hamilton_bench::Machine machine = hamilton_bench::describe_machine();
 
   std::printf("so3_sampling: covering radius = probe estimate over %zu Haar probes (seed %llu), a lower bound;\n"
               "min sep exact; bound = volume bound on the covering radius (no set of N beats it); angles in rad\n\n",
@@ -141,6 +159,7 @@ int main(int argc, char** argv) {
     set.assign(n, Quaternion<double>());
     Row r;
     r.method = "random";
+    r.family = "random";
     r.n = n;
     std::mt19937_64 rng(kRandomSeed);
     time_generation(set, [&rng](std::vector<Quaternion<double>>& out) {
@@ -154,6 +173,7 @@ int main(int argc, char** argv) {
 
     Row s;
     s.method = "super_fibonacci";
+    s.family = "super_fibonacci";
     s.n = n;
     time_generation(set, [](std::vector<Quaternion<double>>& out) { hamilton::fill_super_fibonacci(out.begin(), out.end()); }, s);
     measure(set, probes, s);
@@ -165,6 +185,8 @@ int main(int argc, char** argv) {
     set.assign(n, Quaternion<double>());
     Row g;
     g.method = "hopf_grid L" + std::to_string(level);
+    g.family = "hopf_grid";
+    g.level = level;
     g.n = n;
     time_generation(set, [level](std::vector<Quaternion<double>>& out) { hamilton::fill_hopf_grid<double>(level, out.begin()); }, g);
     measure(set, probes, g);
@@ -175,6 +197,7 @@ int main(int argc, char** argv) {
     set.assign(group.begin(), group.end());
     Row r;
     r.method = name;
+    r.family = "group";
     r.n = set.size();
     // constexpr tables: nothing to generate, gen ns stays 0.
     measure(set, probes, r);
@@ -188,6 +211,6 @@ int main(int argc, char** argv) {
 
   std::printf("\n(gen ns: CPU ns per rotation, median of 11 runs; the groups are constexpr tables, 0.\n"
               " meas s: wall seconds to measure covering and min separation of that set.)\n");
-  if (json) write_json(json, rows, probes, quick);
+  if (json) write_json(json, rows, probes, quick, max_n, machine);
   return 0;
 }
