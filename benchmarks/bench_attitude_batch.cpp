@@ -172,8 +172,8 @@ TypeResult run(const char* type, bool quick, double bandwidth_gbps, const std::v
   result.lanes = batch_lanes<T>();
   const double bound = arithmetic_bound_ns<T>(quick ? 5 : 21);
   result.bound_ns = bound;
-  std::printf("\n%s: arithmetic bound (33 mul + 22 add per update, %zu lanes): %.3f ns/update\n", type,
-              result.lanes, bound);
+  std::printf("\n%s: arithmetic bound (33 mul + 22 add per update, %zu lanes): %.3f ns/update\n", type, result.lanes,
+              bound);
   std::printf("%10s %12s %12s %10s %10s %10s %12s\n", "N", "batch ns", "scalar ns", "scalar/b", "b/bound",
               "GB/s", "2 threads x");
   for (const std::size_t n : sizes) {
@@ -253,16 +253,17 @@ bool write_json(const char* path, const std::vector<TypeResult>& types, bool qui
   if (f == nullptr) return false;
   std::fprintf(f, "{\"benchmark\": \"bench_attitude_batch\", \"quick\": %s, \"unit\": \"ns per attitude update\",\n",
                quick ? "true" : "false");
-  std::fprintf(f, " \"timing\": \"thread CPU time, median of the repetitions\", \"triad_gbps\": %.4g,\n", bandwidth_gbps);
+  std::fprintf(f, " \"timing\": \"thread CPU time, median of the repetitions\", \"triad_gbps\": %.4g,\n",
+               bandwidth_gbps);
   std::fprintf(f, " \"machine\": {%s},\n \"types\": [", hamilton_bench::machine_json_members(machine).c_str());
   for (std::size_t t = 0; t < types.size(); ++t) {
     const TypeResult& r = types[t];
-    std::fprintf(f, "%s{\"scalar\": \"%s\", \"lanes\": %zu, \"arithmetic_bound_ns\": %.6g, \"rows\": [", t == 0 ? "" : ",\n  ",
-                 r.scalar.c_str(), r.lanes, r.bound_ns);
+    std::fprintf(f, "%s{\"scalar\": \"%s\", \"lanes\": %zu, \"arithmetic_bound_ns\": %.6g, \"rows\": [",
+                 t == 0 ? "" : ",\n  ", r.scalar.c_str(), r.lanes, r.bound_ns);
     for (std::size_t i = 0; i < r.rows.size(); ++i) {
       const Row& w = r.rows[i];
-      std::fprintf(f, "%s\n    {\"n\": %zu, \"batch_ns\": %.6g, \"scalar_ns\": %.6g, \"batch_gbps\": %.4g", i == 0 ? "" : ",",
-                   w.n, w.batch_ns, w.scalar_ns, w.gbps);
+      std::fprintf(f, "%s\n    {\"n\": %zu, \"batch_ns\": %.6g, \"scalar_ns\": %.6g, \"batch_gbps\": %.4g",
+                   i == 0 ? "" : ",", w.n, w.batch_ns, w.scalar_ns, w.gbps);
       if (w.two_thread_speedup > 0) std::fprintf(f, ", \"two_thread_speedup\": %.4g", w.two_thread_speedup);
       std::fprintf(f, "}");
     }
@@ -315,7 +316,8 @@ int main(int argc, char** argv) {
   );
   const double bw = triad_gbps(quick ? (1u << 22) : (1u << 24), quick ? 3 : 11);
   std::printf("memory bandwidth (triad, 3 x %d MiB): %.1f GB/s\n", quick ? 32 : 128, bw);
-  const std::vector<TypeResult> types = {run<float>("float", quick, bw, sizes), run<double>("double", quick, bw, sizes)};
+  const std::vector<TypeResult> types = {run<float>("float", quick, bw, sizes),
+                                         run<double>("double", quick, bw, sizes)};
   if (json != nullptr && !write_json(json, types, quick, bw, machine)) {
     std::fprintf(stderr, "bench_attitude_batch: cannot write %s\n", json);
     return 1;

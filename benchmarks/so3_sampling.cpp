@@ -17,11 +17,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <random>
 #include <string>
 #include <vector>
@@ -94,8 +94,9 @@ void write_json(const char* path, const std::vector<Row>& rows, std::size_t prob
     std::fprintf(stderr, "so3_sampling: cannot write %s\n", path);
     std::exit(1);
   }
-  std::fprintf(f, "{\n  \"probes\": %zu,\n  \"probe_seed\": %llu,\n  \"random_seed\": %llu,\n  \"quick\": %s,\n", probes,
-               static_cast<unsigned long long>(kProbeSeed), static_cast<unsigned long long>(kRandomSeed), quick ? "true" : "false");
+  std::fprintf(f, "{\n  \"probes\": %zu,\n  \"probe_seed\": %llu,\n  \"random_seed\": %llu,\n  \"quick\": %s,\n",
+               probes, static_cast<unsigned long long>(kProbeSeed), static_cast<unsigned long long>(kRandomSeed),
+               quick ? "true" : "false");
   std::fprintf(f, "  \"machine\": {%s},\n", hamilton_bench::machine_json_members(machine).c_str());
   // The volume bound as a curve: N = 10^(k/4), rounded, from 10 to max_n.
   std::fprintf(f, "  \"volume_bound_curve\": [");

@@ -46,7 +46,7 @@ hamilton_configure "$build_dir" g++ -DCMAKE_BUILD_TYPE=Release \
 # The build's progress goes to stderr, so that stdout is the benchmark's output alone.
 cmake --build "$build_dir" -j "$HAMILTON_JOBS" --target "${targets[@]}" >&2
 if [[ -n "$plot" ]]; then
-  echo "bench.sh: running benchmarks/attitude_loop $* and drawing the figures in $figures_dir" >&2
+  echo "bench.sh: running benchmarks/attitude_loop${*:+ $*} and drawing the figures in $figures_dir" >&2
   exec bash "$HAMILTON_ROOT/scripts/figures.sh" "$build_dir/benchmarks" "$figures_dir" "${figures_args[@]}" -- "$@"
 fi
 echo "bench.sh: running benchmarks/${targets[0]} $*" >&2

@@ -39,9 +39,9 @@ out_dir="$(cd "$out_dir" && pwd)"
 "$bin_dir/attitude_loop" "$@" --json "$out_dir/attitude_loop.json"
 plot_args=(--loop "$out_dir/attitude_loop.json")
 if [[ "$all" -eq 1 ]]; then
-  echo "figures: so3_sampling ${quick[*]} (table in $out_dir/so3_sampling.txt)" >&2
+  echo "figures: so3_sampling${quick[*]:+ --quick} (table in $out_dir/so3_sampling.txt)" >&2
   "$bin_dir/so3_sampling" "${quick[@]}" --json "$out_dir/so3_sampling.json" >"$out_dir/so3_sampling.txt"
-  echo "figures: bench_attitude_batch --sweep ${quick[*]} (table in $out_dir/attitude_batch.txt)" >&2
+  echo "figures: bench_attitude_batch --sweep${quick[*]:+ --quick} (table in $out_dir/attitude_batch.txt)" >&2
   "$bin_dir/bench_attitude_batch" --sweep "${quick[@]}" --json "$out_dir/attitude_batch.json" >"$out_dir/attitude_batch.txt"
   plot_args+=(--sampling "$out_dir/so3_sampling.json" --batch "$out_dir/attitude_batch.json")
 fi

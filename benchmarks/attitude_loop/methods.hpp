@@ -131,17 +131,24 @@ struct Accuracy {
   double max_error_rad = 0.0;
   double drift_rad_s = std::nan("");
   double max_norm_error = 0.0;
-  std::vector<double> error_t_s, error_rad;  // the error angle over time, every error_stride() samples
+  std::vector<double> error_t_s, error_rad;  // the error angle over time, at error_instants()
 };
 
-/// About this many points of each method's error over time are kept (for the figures).
-constexpr std::size_t kErrorPoints = 3000;
+/// The instants (in samples) at which each method's error is kept, for the figures: spaced
+/// geometrically from the first 6 samples to the end of the run (a log time axis shows them
+/// evenly), rounded to multiples of 6 so that the 1-, 2- and 3-sample methods are all recorded
+/// at the same instants; every 6th sample early on, a few thousand in all.
+constexpr std::size_t kErrorInstantsRaw = 6000;
 
-/// The samples between two kept error points: a multiple of 6, so that the 1-, 2- and 3-sample
-/// methods are all recorded at the same instants.
-std::size_t error_stride(std::size_t samples) {
-  const std::size_t per_point = (samples + kErrorPoints - 1) / kErrorPoints;
-  return std::max<std::size_t>(6, (per_point + 5) / 6 * 6);
+std::vector<std::size_t> error_instants(std::size_t samples) {
+  std::vector<std::size_t> at;
+  const double units = static_cast<double>(samples / 6);
+  for (std::size_t j = 0; j < kErrorInstantsRaw && units >= 1.0; ++j) {
+    const double u = std::round(std::pow(units, static_cast<double>(j) / static_cast<double>(kErrorInstantsRaw - 1)));
+    const std::size_t k = 6 * static_cast<std::size_t>(u);
+    if (at.empty() || k > at.back()) at.push_back(k);
+  }
+  return at;
 }
 
 /// The nav-frame error rotation vector of q against the truth, log(q ⊗ q_true*) · 2.
@@ -169,7 +176,8 @@ Accuracy measure_accuracy(const Inputs<T>& in) {
   m.reset(in.q0);
   const std::size_t n = (in.size() / Method::kSamples) * Method::kSamples;
   const auto [i1, i2] = drift_instants(in.size());
-  const std::size_t stride = error_stride(in.size());
+  const std::vector<std::size_t> instants = error_instants(in.size());
+  std::size_t next_instant = 0;
   Vector3<long double> e1 = Vector3<long double>::Zero(), e2 = Vector3<long double>::Zero();
   Accuracy a;
   for (std::size_t k = 0; k < n; k += Method::kSamples) {
@@ -184,9 +192,10 @@ Accuracy measure_accuracy(const Inputs<T>& in) {
     a.max_norm_error = std::max(a.max_norm_error, static_cast<double>(std::fabs(q.norm() - 1.0L)));
     if (done == i1) e1 = e;
     if (done == i2) e2 = e;
-    if (done % stride == 0) {
+    if (next_instant < instants.size() && done == instants[next_instant]) {
       a.error_t_s.push_back(static_cast<double>(static_cast<long double>(done) * kSampleInterval));
       a.error_rad.push_back(angle);
+      ++next_instant;
     }
   }
   if (i2 > i1) {

@@ -234,10 +234,9 @@ bool write_json(std::FILE* out, const Options& o, std::size_t samples, const std
          ", \"max_norm_error\": " + json_number(r.accuracy.max_norm_error) +
          ", \"drift_theory_deg_per_h\": " + json_number(deg_per_h(r.theory.exact)) +
          ", \"drift_small_angle_deg_per_h\": " + json_number(deg_per_h(r.theory.small_angle)) +
-         ", \"input\": " + json_string(r.input) +
-         ", \"samples_per_update\": " + std::to_string(r.samples_per_update) +
-         ",\n              \"error_series\": {\"stride_samples\": " + std::to_string(error_stride(samples)) +
-         ", \"t_s\": " + json_array(r.accuracy.error_t_s, "%.9g") +
+         ", \"input\": " + json_string(r.input) + ", \"samples_per_update\": " + std::to_string(r.samples_per_update) +
+         ",\n              \"error_series\": {\"instants\": \"geometric, multiples of 6 samples\", \"t_s\": " +
+         json_array(r.accuracy.error_t_s, "%.9g") +
          ",\n                              \"error_rad\": " + json_array(r.accuracy.error_rad, "%.6g") + "}}";
   }
   j += "],\n";
@@ -252,11 +251,13 @@ bool write_json(std::FILE* out, const Options& o, std::size_t samples, const std
          ",\n           \"compute_ns\": " + json_percentiles(paced.compute_ns, true) +
          ", \"wakeup_late_us\": " + json_percentiles(paced.wakeup_late_us, false) +
          ",\n           \"sched_fifo\": " + (paced.sched_fifo ? "true" : "false") +
-         ", \"priority\": " + std::to_string(paced.priority) + ", \"mlockall\": " + (paced.mlockall ? "true" : "false") +
+         ", \"priority\": " + std::to_string(paced.priority) +
+         ", \"mlockall\": " + (paced.mlockall ? "true" : "false") +
          ", \"clock_overhead_ns\": " + json_number(paced.clock_overhead_ns) +
          ",\n           \"period_ns\": " + json_number(1e9 / static_cast<double>(kRateHz)) +
          ",\n           \"compute_histogram_ns\": " + json_histogram(paced.compute_histogram_ns) +
-         ",\n           \"miss_codes\": {\"0\": \"met\", \"1\": \"woke late (platform)\", \"2\": \"compute over budget\"}" +
+         ",\n           \"miss_codes\": {\"0\": \"met\", \"1\": \"woke late (platform)\", "
+         "\"2\": \"compute over budget\"}" +
          ",\n           \"per_period\": {\"late_ns\": " + json_int_array(paced.late_per_period_ns) +
          ",\n                          \"compute_ns\": " + json_int_array(paced.compute_per_period_ns) +
          ",\n                          \"miss\": " + json_int_array(paced.miss_per_period) + "}},\n";
