@@ -231,7 +231,7 @@ def plot_covering_radius(sampling, out_dir, dpi):
     ax.set_yscale("log")
     ax.set_xlabel("N (rotations in the set)")
     ax.set_ylabel("covering radius (rad)")
-    plain_log_ticks(ax.yaxis, [0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2])
+    plain_log_ticks(ax.yaxis, [0.01, 0.02, 0.03, 0.05, 0.1, 0.2, 0.3, 0.5, 1, 2])
     ax.set_title(f"Covering radius of SO(3) against N (largest gap, estimated over {sampling['probes']} "
                  "Haar probes: a lower bound)", fontsize=10)
     ax.grid(True, which="both", alpha=0.25)
