@@ -9,8 +9,10 @@
 // drift, the growth of the nav-frame error rotation vector between two whole-cone-period instants
 // after start-up (a method that uses the previous increment has a one-time start-up error there
 // that is not drift). The theory column is each algorithm's exact drift under this cone.
-// Files: options.hpp, scenario.hpp (truth, inputs, theory), timing.hpp, methods.hpp, paced.hpp,
-// report.hpp (machine, targets, table, JSON, CSV).
+// Files: options.hpp, scenario.hpp (truth, inputs, theory), timing.hpp (clocks, percentiles,
+// histogram), methods.hpp, paced.hpp, report.hpp (targets, table, JSON, CSV), and
+// ../machine.hpp (the machine, shared with the other benchmark programs). The JSON (--json)
+// carries what scripts/plot_runner.py draws.
 
 #include <cerrno>
 #include <cmath>
