@@ -9,8 +9,10 @@
 // drift, the growth of the nav-frame error rotation vector between two whole-cone-period instants
 // after start-up (a method that uses the previous increment has a one-time start-up error there
 // that is not drift). The theory column is each algorithm's exact drift under this cone.
-// Files: options.hpp, scenario.hpp (truth, inputs, theory), timing.hpp, methods.hpp, paced.hpp,
-// report.hpp (machine, targets, table, JSON, CSV).
+// Files: options.hpp, scenario.hpp (truth, inputs, theory), timing.hpp (clocks, percentiles,
+// histogram), methods.hpp, paced.hpp, report.hpp (targets, table, JSON, CSV), and
+// ../machine.hpp (the machine, shared with the other benchmark programs). The JSON (--json)
+// carries what scripts/plot_runner.py draws.
 
 #include <cerrno>
 #include <cmath>
@@ -38,13 +40,13 @@ int run(const Options& o) {
       return 1;
     }
   }
+  const Machine m = describe_machine();  // first: its date is the run's start
   const std::size_t samples = static_cast<std::size_t>(std::llround(static_cast<long double>(o.duration_s) * kRateHz));
   const Inputs<T> in = make_inputs<T>(samples);
   const std::vector<MethodResult> rs = run_methods(in, o.repeats);
   PacedResult paced;
   if (o.paced_s > 0.0) paced = run_paced(in, o.paced_s, o.spin_us);
   const std::vector<Target> ts = evaluate_targets(rs, paced);
-  const Machine m = describe_machine();
   if (o.json_path != "-") print_table(o, samples, rs, paced, ts, m);
   if (json != nullptr && !write_json(json, o, samples, rs, paced, ts, m)) {
     std::fprintf(stderr, "attitude_loop: cannot write %s: %s\n", o.json_path.c_str(), std::strerror(errno));
