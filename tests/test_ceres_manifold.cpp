@@ -19,6 +19,7 @@
 #include <ceres/manifold.h>
 #include <ceres/manifold_test_utils.h>
 #include <ceres/problem.h>
+#include <ceres/product_manifold.h>
 #include <ceres/solver.h>
 
 #include <cmath>
@@ -32,6 +33,7 @@
 
 #include "hamilton/ceres.hpp"
 #include "hamilton/perturbation.hpp"
+#include "hamilton/rigid_transform_map.hpp"
 #include "hamilton/rotation.hpp"
 #include "test_support.hpp"
 
@@ -306,6 +308,52 @@ void solve_registration(double start_angle, double* worst, int* worst_iterations
     // The block stays unit: Plus does not renormalise, but each step keeps |q| to rounding.
     EXPECT_NEAR(q.norm(), 1.0, 64 * kEps);
   }
+}
+
+/// r = T p − b for one point pair, T over RigidTransform<T>::data() (q w x y z, then t).
+struct PoseResidual {
+  Vec3 p, b;
+  template <class T>
+  bool operator()(const T* pose, T* r) const {
+    const RigidTransformMap<const T> tm(pose);
+    const Eigen::Matrix<T, 3, 1> tp = transform(tm, p.cast<T>().eval());
+    for (int i = 0; i < 3; ++i) r[i] = tp(i) - T(b(i));
+    return true;
+  }
+};
+
+// The README's pose recipe: a RigidTransform's 7 scalars as one block on
+// ProductManifold<CeresQuaternionManifold, EuclideanManifold<3>>.
+TEST(CeresPose, ProductManifoldOverRigidTransformDataConverges) {
+  SCOPED_TRACE(seed_trace());
+  auto rng = make_rng();
+  double worst_angle = 0, worst_translation = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const RigidTransform<double> truth(test::random_unit_quaternion<double>(rng), test::random_vector<double>(rng, 10.0));
+    std::vector<PoseResidual> data;
+    for (int i = 0; i < 10; ++i) {
+      const Vec3 p = test::random_vector<double>(rng, 1.0);
+      data.push_back({p, transform(truth, p)});
+    }
+    RigidTransform<double> pose(right_plus(truth.rotation(), Vec3(test::random_unit_vector<double>(rng) * 1.0)),
+                                truth.translation() + test::random_vector<double>(rng, 1.0));
+    ceres::Problem problem;
+    problem.AddParameterBlock(pose.data(), 7,
+                              new ceres::ProductManifold<CeresQuaternionManifold, ceres::EuclideanManifold<3>>());
+    for (const auto& d : data)
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PoseResidual, 3, 7>(new PoseResidual(d)), nullptr,
+                               pose.data());
+    ceres::Solver::Summary summary;
+    ceres::Solve(solver_options(), &problem, &summary);
+    ASSERT_TRUE(summary.IsSolutionUsable()) << summary.BriefReport();
+    worst_angle = std::max(worst_angle, angular_distance(pose.rotation(), truth.rotation()));
+    worst_translation = std::max(worst_translation, (pose.translation() - truth.translation()).norm() / 10.0);
+  }
+  std::printf("[ solve ] pose on ProductManifold: worst angle %.3g rad (%.1f eps), translation %.1f eps of |t| = 10\n",
+              worst_angle, worst_angle / kEps, worst_translation / kEps);
+  // Noise-free data, as the rotation-only solves: the solver stops a few ε from the truth (64 ε).
+  EXPECT_LE(worst_angle, 64 * kEps);
+  EXPECT_LE(worst_translation, 64 * kEps);
 }
 
 TYPED_TEST(CeresManifold, PointRegistrationConvergesToTheKnownRotation) {

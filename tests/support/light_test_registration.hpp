@@ -41,6 +41,14 @@ struct TypeNames {
   std::string suffix;
 };
 
+/// A fixture's SetUpTestSuite / TearDownTestSuite (protected, hence taken from a derived class,
+/// as GoogleTest's SuiteApiResolver does).
+template <class Fixture>
+struct SuiteHooks : Fixture {
+  static constexpr ::testing::internal::SetUpTestSuiteFunc set_up = &Fixture::SetUpTestSuite;
+  static constexpr ::testing::internal::TearDownTestSuiteFunc tear_down = &Fixture::TearDownTestSuite;
+};
+
 template <template <class> class Fixture, template <class> class TestClass, class NameGenerator, class Types>
 struct TypedRegistration;
 
@@ -61,8 +69,8 @@ struct TypedRegistration<Fixture, TestClass, NameGenerator, ::testing::internal:
   static void register_one(const char* suite, const char* name, const char* file, int line, int index) {
     const TypeNames<NameGenerator, T>& names = TypeNames<NameGenerator, T>::get(index);
     register_test(suite, &names.suffix, names.type_param.c_str(), name, file, line,
-                  ::testing::internal::GetTypeId<Fixture<T>>(), &Fixture<T>::SetUpTestSuite,
-                  &Fixture<T>::TearDownTestSuite, &make<T>);
+                  ::testing::internal::GetTypeId<Fixture<T>>(), SuiteHooks<Fixture<T>>::set_up,
+                  SuiteHooks<Fixture<T>>::tear_down, &make<T>);
   }
 };
 

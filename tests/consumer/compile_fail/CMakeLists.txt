@@ -1,32 +1,51 @@
-# Code that must not compile, tested like {fmt} does: each case of must_not_compile.cpp is an
-# executable excluded from the default build, and its CTest test builds it and passes only if
-# the compiler's output says the intended reason (PASS_REGULAR_EXPRESSION; a case that compiles
-# prints no such message and fails). The positive control, case 0, holds the valid counterpart
-# of every case and must build, so the cases cannot fail because of a typo or a missing include.
-# Added by the top-level CMakeLists.txt when hamilton's tests are on.
+# Code that must not compile, tested like {fmt} does: each case of must_not_compile.cpp is one
+# CTest test that runs the compiler on it and passes only if the compiler's output says the
+# intended reason (PASS_REGULAR_EXPRESSION; a case that compiles prints no such message and
+# fails). The positive control, case 0, holds the valid counterpart of every case and must
+# compile, so the cases cannot fail because of a typo or a missing include.
+#
+# Each test runs the compiler itself (-fsyntax-only: every case fails in the front end), with the
+# flags of the build: hamilton's and Eigen's include paths, the project's warnings, the build
+# type's flags and the C++ standard. So the cases run in parallel with each other and with the
+# rest of the suite, without a lock on the build tree (a `cmake --build` per case had to run
+# them one at a time: 24 × 3.7 s, the suite's critical path). Added by the top-level
+# CMakeLists.txt when hamilton's tests are on; GCC and Clang only.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  message(STATUS "hamilton: compile-fail tests need GCC or Clang, skipped")
+  return()
+endif()
 
-# hamilton_expect_compile_error(NAME CASE REGEX): regexes cover g++ and clang++ wording; quote
-# characters are matched by ".*" (g++ prints ASCII or multi-byte Unicode quotes by locale).
-function(hamilton_expect_compile_error name case regex)
-  set(target compile_fail_${name})
-  add_executable(${target} EXCLUDE_FROM_ALL must_not_compile.cpp)
-  target_compile_definitions(${target} PRIVATE HAMILTON_COMPILE_FAIL_CASE=${case})
-  target_link_libraries(${target} PRIVATE hamilton::hamilton hamilton_warnings)
-  add_test(NAME compile_fail.${name}
-    COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target ${target} --config $<CONFIG>)
-  # Builds of one tree must not run concurrently (ctest -j).
-  # COST: started first, so that their serial chain runs beside the rest of the suite (ctest -j).
-  set_tests_properties(compile_fail.${name} PROPERTIES
-    PASS_REGULAR_EXPRESSION "${regex}" RESOURCE_LOCK hamilton_build_tree LABELS compile_fail COST 1000)
+if(CMAKE_CXX_STANDARD)
+  set(_hamilton_cf_standard "-std=c++${CMAKE_CXX_STANDARD}")
+else()
+  set(_hamilton_cf_standard "-std=c++17")
+endif()
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _hamilton_cf_config)
+separate_arguments(_hamilton_cf_flags UNIX_COMMAND "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_hamilton_cf_config}}")
+set(_hamilton_cf_source "${CMAKE_CURRENT_SOURCE_DIR}/must_not_compile.cpp")
+set(_hamilton_cf_includes "-I${PROJECT_SOURCE_DIR}/include"
+    "-isystem$<JOIN:$<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>,$<SEMICOLON>-isystem>")
+
+# hamilton_compile_case(TEST CASE [extra compiler arguments...]): a test that compiles case CASE.
+function(hamilton_compile_case test case)
+  add_test(NAME compile_fail.${test}
+    COMMAND "${CMAKE_CXX_COMPILER}" ${_hamilton_cf_flags} ${_hamilton_cf_standard} ${_hamilton_cf_includes}
+            "$<TARGET_PROPERTY:hamilton_warnings,INTERFACE_COMPILE_OPTIONS>" ${ARGN}
+            -DHAMILTON_COMPILE_FAIL_CASE=${case} -fsyntax-only "${_hamilton_cf_source}"
+    COMMAND_EXPAND_LISTS)
+  set_tests_properties(compile_fail.${test} PROPERTIES LABELS compile_fail)
 endfunction()
 
-# The positive control: a plain test, passes when the build exits 0.
-add_executable(compile_fail_control EXCLUDE_FROM_ALL must_not_compile.cpp)
-target_compile_definitions(compile_fail_control PRIVATE HAMILTON_COMPILE_FAIL_CASE=0)
-target_link_libraries(compile_fail_control PRIVATE hamilton::hamilton hamilton_warnings)
-add_test(NAME compile_fail.control
-  COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target compile_fail_control --config $<CONFIG>)
-set_tests_properties(compile_fail.control PROPERTIES RESOURCE_LOCK hamilton_build_tree LABELS compile_fail COST 2000)
+# hamilton_expect_compile_error(NAME CASE REGEX [extra compiler arguments...]): regexes cover g++
+# and clang++ wording; quote characters are matched by ".*" (g++ prints ASCII or multi-byte
+# Unicode quotes by locale).
+function(hamilton_expect_compile_error name case regex)
+  hamilton_compile_case(${name} ${case} ${ARGN})
+  set_tests_properties(compile_fail.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${regex}")
+endfunction()
+
+# The positive control: passes when the compiler exits 0.
+hamilton_compile_case(control 0)
 
 set(_const_map_write "assignment of read-only location|cannot assign to return value because function .*w.* returns a const value")
 hamilton_expect_compile_error(assign_through_const_map 1 "cannot assign through a QuaternionMap<const T>")
@@ -40,8 +59,8 @@ hamilton_expect_compile_error(implicit_double_to_quaternion_argument 6
 
 # [[nodiscard]]: a discarded pure result is an error when -Werror=unused-result is on.
 hamilton_expect_compile_error(discard_normalized 7
-  "ignoring return value of .*normalized.*nodiscard|ignoring return value of function declared with .*nodiscard")
-target_compile_options(compile_fail_discard_normalized PRIVATE -Werror=unused-result)
+  "ignoring return value of .*normalized.*nodiscard|ignoring return value of function declared with .*nodiscard"
+  -Werror=unused-result)
 # Integer scalars (CTAD from integer literals) are rejected with a message naming the fix.
 set(_hamilton_floating_message "the scalar type must be floating-point .*use Quaternion<double>\\(1, 0, 0, 0\\) or 1.0 literals")
 hamilton_expect_compile_error(ctad_integer_quaternion 8 "${_hamilton_floating_message}")
@@ -58,17 +77,13 @@ hamilton_expect_compile_error(wxyz_map_from_xyzw_map 14
 hamilton_expect_compile_error(xyzw_map_assign_raw_buffer 15
   "no match for .*operator=.*QuaternionMapXyzw<double>.*double|no viable overloaded '='")
 
-# C++14: one readable #error from detail/config.hpp comes first. Built without hamilton::hamilton
-# (whose cxx_std_17 would raise the standard) and without Werror flags.
-add_executable(compile_fail_cxx14 EXCLUDE_FROM_ALL must_not_compile.cpp)
-target_compile_definitions(compile_fail_cxx14 PRIVATE HAMILTON_COMPILE_FAIL_CASE=0)
-target_include_directories(compile_fail_cxx14 PRIVATE "${PROJECT_SOURCE_DIR}/include")
-target_link_libraries(compile_fail_cxx14 PRIVATE Eigen3::Eigen)
-set_target_properties(compile_fail_cxx14 PROPERTIES CXX_STANDARD 14 CXX_STANDARD_REQUIRED ON CXX_EXTENSIONS OFF)
+# C++14: one readable #error from detail/config.hpp comes first, without the project's warnings.
 add_test(NAME compile_fail.cxx14
-  COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target compile_fail_cxx14 --config $<CONFIG>)
+  COMMAND "${CMAKE_CXX_COMPILER}" -std=c++14 ${_hamilton_cf_includes} -DHAMILTON_COMPILE_FAIL_CASE=0 -fsyntax-only
+          "${_hamilton_cf_source}"
+  COMMAND_EXPAND_LISTS)
 set_tests_properties(compile_fail.cxx14 PROPERTIES
-  PASS_REGULAR_EXPRESSION "error: .*hamilton needs C\\+\\+17 or later" RESOURCE_LOCK hamilton_build_tree LABELS compile_fail)
+  PASS_REGULAR_EXPRESSION "error: .*hamilton needs C\\+\\+17 or later" LABELS compile_fail)
 # Assigning through a read-only rigid-transform view.
 hamilton_expect_compile_error(assign_through_const_transform_map 30 "cannot assign through a RigidTransformMap<const T>")
 # update_increments on a batch view without the previous-increment arrays (a null dereference
