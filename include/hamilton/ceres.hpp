@@ -29,11 +29,7 @@
 
 namespace hamilton {
 
-/// Which side a tangent-space step multiplies a quaternion from.
-enum class PerturbationSide {
-  right,  ///< x ⊗ exp(δ/2): δ in the body frame (right_plus / right_minus)
-  left,   ///< exp(δ/2) ⊗ x: δ in the navigation (global) frame (left_plus / left_minus)
-};
+// PerturbationSide (right or left) is declared in perturbation.hpp.
 
 /// A ceres::Manifold for a unit quaternion stored as four doubles in hamilton's w x y z order
 /// (a Quaternion<double>'s data() or a QuaternionMap's memory), with the tangent space of

@@ -22,6 +22,7 @@
 #include "hamilton/attitude_batch.hpp"
 #include "hamilton/perturbation.hpp"
 #include "hamilton/jacobians.hpp"
+#include "hamilton/rotation_bspline.hpp"
 #include "hamilton/attitude_filter.hpp"
 #include "hamilton/units.hpp"
 #include "hamilton/io.hpp"

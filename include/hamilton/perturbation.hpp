@@ -48,6 +48,12 @@ template <class VectorDerived>
   return m;
 }
 
+/// Which side a tangent-space step multiplies a quaternion from.
+enum class PerturbationSide {
+  right,  ///< x ⊗ exp(δ/2): δ in the body frame (right_plus / right_minus)
+  left,   ///< exp(δ/2) ⊗ x: δ in the navigation (global) frame (left_plus / left_minus)
+};
+
 // --- ⊕ and ⊖ ---------------------------------------------------------------------------------
 
 /// The right (body-frame) perturbation q ⊕ δ = q ⊗ exp(δ/2) (Sola et al. 2018, "plus and minus
