@@ -70,7 +70,7 @@ constexpr long long integer_power(long long b, int e) noexcept {
 /// Row j is λ_j(u) = Σ_n M̃_{j,n} uⁿ; row 0 is (K−1)!·(1, 0, …, 0) (partition of unity).
 template <int K>
 struct CumulativeBasis {
-  long long numerator[K][K] = {};
+  long long numerator[static_cast<std::size_t>(K)][static_cast<std::size_t>(K)] = {};
   long long denominator = 1;  ///< (K − 1)!
 };
 
@@ -78,7 +78,7 @@ template <int K>
 constexpr CumulativeBasis<K> make_cumulative_basis() noexcept {
   CumulativeBasis<K> b;
   for (int i = 2; i < K; ++i) b.denominator *= i;
-  long long m[K][K] = {};
+  long long m[static_cast<std::size_t>(K)][static_cast<std::size_t>(K)] = {};
   for (int s = 0; s < K; ++s)
     for (int n = 0; n < K; ++n) {
       long long sum = 0;
@@ -98,7 +98,7 @@ constexpr CumulativeBasis<K> make_cumulative_basis() noexcept {
 /// the integer numerators, divided by (K − 1)! once.
 template <class T, int K>
 struct CumulativeBasisValues {
-  std::array<T, K - 1> value, first, second;
+  std::array<T, static_cast<std::size_t>(K - 1)> value, first, second;
 };
 
 template <class T, int K>
@@ -161,8 +161,8 @@ struct RotationBSplineJacobians {
   std::size_t first_control_point = 0;                  ///< s
   Quaternion<T> attitude;                               ///< q_nb(t)
   Vector3<T> angular_velocity_body;                     ///< ω_b(t) (rad/s)
-  std::array<Matrix3<T>, Order> attitude_jacobians;     ///< ∂(q(t) ⊖ q̂(t))/∂δ_{s+m} (3×3)
-  std::array<Matrix3<T>, Order> angular_velocity_body_jacobians;  ///< ∂ω_b(t)/∂δ_{s+m} (rad/s per rad)
+  std::array<Matrix3<T>, static_cast<std::size_t>(Order)> attitude_jacobians;     ///< ∂(q(t) ⊖ q̂(t))/∂δ_{s+m} (3×3)
+  std::array<Matrix3<T>, static_cast<std::size_t>(Order)> angular_velocity_body_jacobians;  ///< ∂ω_b(t)/∂δ_{s+m} (rad/s per rad)
 };
 
 /// What RotationBSpline::status() finds wrong with a spline's inputs, the first in this order.
@@ -407,9 +407,9 @@ RotationBSplineJacobians<T, Order> RotationBSpline<T, Order>::jacobians(const T&
   const detail::CumulativeBasisValues<T, K> b = detail::cumulative_basis_values<T, K>(seg.u);
 
   // Forward pass: d_j, A_j, ω⁽ʲ⁾ (before step j), and J_r(λ_j d_j). Index j − 1 for j = 1 … K − 1.
-  std::array<Vector3<T>, K - 1> d;
-  std::array<Quaternion<T>, K - 1> a;
-  std::array<Vector3<T>, K - 1> a_t_w;  // A_jᵀ ω⁽ʲ⁾
+  std::array<Vector3<T>, static_cast<std::size_t>(K - 1)> d;
+  std::array<Quaternion<T>, static_cast<std::size_t>(K - 1)> a;
+  std::array<Vector3<T>, static_cast<std::size_t>(K - 1)> a_t_w;  // A_jᵀ ω⁽ʲ⁾
   Quaternion<T> attitude = q[0];
   Vector3<T> w = Vector3<T>::Zero();
   for (int j = 1; j < K; ++j) {
@@ -424,7 +424,7 @@ RotationBSplineJacobians<T, Order> RotationBSpline<T, Order>::jacobians(const T&
   r.angular_velocity_body = w;
 
   // Backward pass: R(P_{j+1})ᵀ, D_j and E_j, then the chain through d_j(q_{j−1}, q_j).
-  std::array<Matrix3<T>, K> dq, dw;  // D_j, E_j at index j − 1; index K − 1 holds D_K = E_K = 0
+  std::array<Matrix3<T>, static_cast<std::size_t>(K)> dq, dw;  // D_j, E_j at index j − 1; index K − 1 holds D_K = E_K = 0
   dq[K - 1] = Matrix3<T>::Zero();
   dw[K - 1] = Matrix3<T>::Zero();
   Matrix3<T> suffix_t = Matrix3<T>::Identity();  // R(P_{j+1})ᵀ
