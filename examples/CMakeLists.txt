@@ -1,10 +1,19 @@
 # Every examples/*.cpp is one program.
+# bspline_gyro_fit solves with Ceres (libceres-dev): built only when Ceres is found.
+find_package(Ceres QUIET)
 file(GLOB hamilton_example_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 foreach(source IN LISTS hamilton_example_sources)
   get_filename_component(name "${source}" NAME_WE)
+  if(name STREQUAL "bspline_gyro_fit" AND NOT TARGET Ceres::ceres)
+    message(STATUS "hamilton: Ceres not found, skipping example_${name}")
+    continue()
+  endif()
   add_executable(example_${name} "${source}")
   target_link_libraries(example_${name} PRIVATE hamilton::hamilton hamilton_warnings)
 endforeach()
+if(TARGET example_bspline_gyro_fit)
+  target_link_libraries(example_bspline_gyro_fit PRIVATE Ceres::ceres)
+endif()
 
 # The README's "hello quaternion" must keep printing what the README says.
 if(BUILD_TESTING AND TARGET example_hello_quaternion)
