@@ -3,13 +3,15 @@
 // form (docs/conventions.md, tests/support/coning_oracle.hpp), integrates the same precomputed gyro data
 // with each method (methods.hpp) and measures the time per gyro sample and the error against the
 // analytic attitude; then it runs the exponential loop paced in real time at 10 kHz (paced.hpp).
+// --scenario spline replaces the cone by a generic smooth trajectory, a long-double cubic
+// RotationBSpline whose attitude is the truth (spline_scenario.hpp).
 //
 // Timing: thread CPU ns per gyro sample, the median over repeats interleaved across methods.
 // Accuracy, in a separate untimed pass: the error angle of q ⊗ q_true*, max | |q| − 1 |, and the
 // drift, the growth of the nav-frame error rotation vector between two whole-cone-period instants
 // after start-up (a method that uses the previous increment has a one-time start-up error there
 // that is not drift). The theory column is each algorithm's exact drift under this cone.
-// Files: options.hpp, scenario.hpp (truth, inputs, theory), timing.hpp, methods.hpp, paced.hpp,
+// Files: options.hpp, scenario.hpp (truth, inputs, theory), spline_scenario.hpp, timing.hpp, methods.hpp, paced.hpp,
 // report.hpp (machine, targets, table, JSON, CSV).
 
 #include <cerrno>
@@ -39,14 +41,15 @@ int run(const Options& o) {
     }
   }
   const std::size_t samples = static_cast<std::size_t>(std::llround(static_cast<long double>(o.duration_s) * kRateHz));
-  const Inputs<T> in = make_inputs<T>(samples);
+  const Inputs<T> in = make_inputs<T>(samples, o.scenario);
   const std::vector<MethodResult> rs = run_methods(in, o.repeats);
   PacedResult paced;
   if (o.paced_s > 0.0) paced = run_paced(in, o.paced_s, o.spin_us);
-  const std::vector<Target> ts = evaluate_targets(rs, paced);
+  const std::vector<Target> ts = evaluate_targets(rs, paced, in.scenario);
   const Machine m = describe_machine();
-  if (o.json_path != "-") print_table(o, samples, rs, paced, ts, m);
-  if (json != nullptr && !write_json(json, o, samples, rs, paced, ts, m)) {
+  const ScenarioInfo info{in.scenario, static_cast<double>(in.quadrature_error), static_cast<double>(in.max_rate)};
+  if (o.json_path != "-") print_table(o, samples, rs, paced, ts, m, info);
+  if (json != nullptr && !write_json(json, o, samples, rs, paced, ts, m, info)) {
     std::fprintf(stderr, "attitude_loop: cannot write %s: %s\n", o.json_path.c_str(), std::strerror(errno));
     return 1;
   }
@@ -65,7 +68,7 @@ int main(int argc, char** argv) {
   if (parsed != 0) return parsed;
   if (!o.csv_path.empty()) {
     const std::size_t samples = static_cast<std::size_t>(std::llround(static_cast<long double>(o.duration_s) * kRateHz));
-    if (!write_csv(o.csv_path, samples)) {
+    if (!write_csv(o.csv_path, samples, o.scenario)) {
       std::fprintf(stderr, "attitude_loop: cannot write %s: %s\n", o.csv_path.c_str(), std::strerror(errno));
       return 1;
     }

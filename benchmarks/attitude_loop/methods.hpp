@@ -152,7 +152,6 @@ std::pair<std::size_t, std::size_t> drift_instants(std::size_t samples) {
 
 template <class Method, class T>
 Accuracy measure_accuracy(const Inputs<T>& in) {
-  const auto motion = make_motion();
   Method m;
   m.reset(in.q0);
   const std::size_t n = (in.size() / Method::kSamples) * Method::kSamples;
@@ -163,7 +162,7 @@ Accuracy measure_accuracy(const Inputs<T>& in) {
     m.step(in.rates.data(), in.increments.data(), k, in.dt);
     const std::size_t done = k + Method::kSamples;  // samples integrated so far
     const Quaternion<long double> q = m.attitude().template cast<long double>();
-    const Quaternion<long double> truth = motion.attitude_at_phase(phase_after(done));
+    const Quaternion<long double> truth = in.truth(done);
     const Vector3<long double> e = error_vector(q, truth);
     const double angle = static_cast<double>(e.norm());
     a.max_error_rad = std::max(a.max_error_rad, angle);
@@ -201,7 +200,8 @@ MethodEntry make_entry(const Inputs<T>& in, const char* input) {
   e.result.name = Method::kName;
   e.result.samples_per_update = Method::kSamples;
   e.result.input = input;
-  e.result.theory = theory_drift(e.result.name);
+  // The theory is the cone's; a generic trajectory has none.
+  e.result.theory = in.scenario == "coning" ? theory_drift(e.result.name) : Theory{std::nan(""), std::nan("")};
   e.time = [&in] { return time_pass<Method>(in); };
   e.accuracy = [&in] { return measure_accuracy<Method>(in); };
   return e;

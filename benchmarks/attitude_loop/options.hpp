@@ -21,14 +21,19 @@ struct Options {
   bool use_float = false;
   std::string json_path;
   std::string csv_path;
+  std::string scenario = "coning";
 };
 
 void print_usage(std::FILE* out) {
   std::fprintf(out,
-               "usage: attitude_loop [--duration S] [--paced S] [--spin-us N] [--float] [--json FILE]\n"
-               "                     [--repeats N] [--write-csv FILE] [--help]\n"
+               "usage: attitude_loop [--scenario coning|spline] [--duration S] [--paced S] [--spin-us N] [--float]\n"
+               "                     [--json FILE] [--repeats N] [--write-csv FILE] [--help]\n"
                "Benchmarks hamilton's 10 kHz quaternion loop on a coning IMU (beta = 1 deg, cone 100 Hz)\n"
                "against the analytic attitude, then runs the exponential loop paced in real time.\n"
+               "  --scenario NAME  coning (default) or spline: a generic smooth trajectory, a cubic\n"
+               "                   RotationBSpline (knots every 0.1 s, |w| about 0.5-3 rad/s) whose attitude is\n"
+               "                   the truth; rates at interval midpoints, increments by Gauss-Legendre\n"
+               "                   quadrature of its rate in long double\n"
                "  --duration S     simulated seconds of gyro data (default 10; 0.01 to 1000)\n"
                "  --paced S        seconds of the real-time 10 kHz run (default 2; 0 skips it; at most 600)\n"
                "  --spin-us N      paced run: sleep until N us before each deadline, then spin (default %g;\n"
@@ -42,7 +47,7 @@ void print_usage(std::FILE* out) {
                "Columns: ns/update = thread CPU ns per 10 kHz gyro sample (median of the repeats), updates/s =\n"
                "samples per second, RTF = updates/s / 10 kHz; errors in rad against the analytic attitude;\n"
                "drift = growth of the error between whole cone periods, deg/h; theory = the exact coning drift\n"
-               "of the method (tests/support/coning_oracle.hpp); max norm err = max | |q| - 1 |.\n"
+               "of the method (tests/support/coning_oracle.hpp; n/a for spline); max norm err = max | |q| - 1 |.\n"
                "The exit status is 0 whether or not the targets are met, 2 on bad options.\n",
                kDefaultSpinUs);
 }
@@ -109,6 +114,9 @@ int parse_options(int argc, char** argv, Options& o) {
       if (!parse_double(v.c_str(), r) || r < 7.0 || r > 1001.0 || r != std::floor(r))
         return fail("expected an integer between 7 and 1001");
       o.repeats = static_cast<int>(r);
+    } else if (arg == "--scenario") {
+      if (!take_value(o.scenario) || (o.scenario != "coning" && o.scenario != "spline"))
+        return fail("expected coning or spline");
     } else if (arg == "--json") {
       if (!take_value(o.json_path) || o.json_path.empty()) return fail("needs a file name");
     } else if (arg == "--write-csv") {

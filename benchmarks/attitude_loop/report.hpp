@@ -64,6 +64,14 @@ Machine describe_machine() {
   return m;
 }
 
+/// What the outputs say about the scenario beyond its name (spline: the quadrature check and the
+/// largest rate).
+struct ScenarioInfo {
+  std::string name = "coning";
+  double quadrature_error_rad = 0.0;
+  double max_rate_rad_s = 0.0;
+};
+
 struct Target {
   std::string name;   // e.g. "exponential <= 0.5x eigen"
   std::string shown;  // the measured value as printed
@@ -85,7 +93,8 @@ std::string format(const char* fmt, double v) {
   return buf;
 }
 
-std::vector<Target> evaluate_targets(const std::vector<MethodResult>& rs, const PacedResult& paced) {
+std::vector<Target> evaluate_targets(const std::vector<MethodResult>& rs, const PacedResult& paced,
+                                     const std::string& scenario) {
   std::vector<Target> ts;
   const MethodResult* e = find(rs, "exponential");
   const MethodResult* eig = find(rs, "eigen");
@@ -135,7 +144,8 @@ std::vector<Target> evaluate_targets(const std::vector<MethodResult>& rs, const 
         best = &r;
     Target t{"best coning drift >= 100x less than exponential", "not measurable (run too short)", 0.0, 100.0, false,
              false};
-    if (best != nullptr && std::isfinite(e->accuracy.drift_rad_s)) {
+    if (scenario != "coning") t.shown = "not evaluated (stated for the coning scenario)";
+    if (scenario == "coning" && best != nullptr && std::isfinite(e->accuracy.drift_rad_s)) {
       t.evaluated = true;
       t.value = best->accuracy.drift_rad_s > 0.0 ? e->accuracy.drift_rad_s / best->accuracy.drift_rad_s : std::numeric_limits<double>::infinity();
       t.pass = t.value >= t.limit;
@@ -150,13 +160,24 @@ constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 double deg_per_h(double rad_per_s) { return rad_per_s * kRadToDeg * 3600.0; }
 
 void print_table(const Options& o, std::size_t samples, const std::vector<MethodResult>& rs, const PacedResult& paced,
-                 const std::vector<Target>& ts, const Machine& m) {
+                 const std::vector<Target>& ts, const Machine& m, const ScenarioInfo& info) {
   const char* scalar = o.use_float ? "float" : "double";
-  std::printf("hamilton attitude_loop: the 10 kHz quaternion loop on a coning IMU (%s)\n", scalar);
-  std::printf("scenario: coning, half-angle beta = 1 deg (%.6g rad), cone %.0f Hz (Omega = %.6g rad/s), %g s = %zu samples\n",
-              static_cast<double>(kHalfAngle), static_cast<double>(kConeHz), static_cast<double>(cone_rate()),
-              o.duration_s, samples);
-  std::printf("inputs: rates at interval midpoints, exact increments; truth: analytic attitude (long double)\n");
+  if (info.name == "spline") {
+    std::printf("hamilton attitude_loop: the 10 kHz quaternion loop on a smooth B-spline trajectory (%s)\n", scalar);
+    std::printf("scenario: spline, cubic RotationBSpline, knots every %.3g s, control points %.2g-%.2g rad apart (seed %llu),\n"
+                "  max |w| %.3g rad/s, %g s = %zu samples\n",
+                static_cast<double>(kSplineKnotSpacing), static_cast<double>(kSplineMinStep),
+                static_cast<double>(kSplineMaxStep), kSplineSeed, info.max_rate_rad_s, o.duration_s, samples);
+    std::printf("inputs: rates at interval midpoints, increments by 5-point Gauss-Legendre quadrature of the spline's\n"
+                "  rate in long double (max |GL5 - GL7| %.3g rad); truth: the spline's attitude (long double)\n",
+                info.quadrature_error_rad);
+  } else {
+    std::printf("hamilton attitude_loop: the 10 kHz quaternion loop on a coning IMU (%s)\n", scalar);
+    std::printf("scenario: coning, half-angle beta = 1 deg (%.6g rad), cone %.0f Hz (Omega = %.6g rad/s), %g s = %zu samples\n",
+                static_cast<double>(kHalfAngle), static_cast<double>(kConeHz), static_cast<double>(cone_rate()),
+                o.duration_s, samples);
+    std::printf("inputs: rates at interval midpoints, exact increments; truth: analytic attitude (long double)\n");
+  }
   std::printf("timing: ns per gyro sample (thread CPU time), median of %d repeats over all samples\n\n", o.repeats);
   std::printf("%-25s %9s %11s %8s %11s %11s %12s %12s %12s\n", "method", "ns/update", "updates/s", "RTF", "final err",
               "max err", "drift deg/h", "theory deg/h", "max norm err");
@@ -167,9 +188,14 @@ void print_table(const Options& o, std::size_t samples, const std::vector<Method
       std::snprintf(drift, sizeof drift, "%.3e", deg_per_h(r.accuracy.drift_rad_s));
     else
       std::snprintf(drift, sizeof drift, "n/a");
-    std::printf("%-25s %9.2f %11.3e %8.0f %11.3e %11.3e %12s %12.3e %12.3e\n", r.name.c_str(), r.ns_per_update, ups,
+    char theory[32];
+    if (std::isfinite(r.theory.exact))
+      std::snprintf(theory, sizeof theory, "%.3e", deg_per_h(r.theory.exact));
+    else
+      std::snprintf(theory, sizeof theory, "n/a");
+    std::printf("%-25s %9.2f %11.3e %8.0f %11.3e %11.3e %12s %12s %12.3e\n", r.name.c_str(), r.ns_per_update, ups,
                 ups / static_cast<double>(kRateHz), r.accuracy.final_error_rad, r.accuracy.max_error_rad, drift,
-                deg_per_h(r.theory.exact), r.accuracy.max_norm_error);
+                theory, r.accuracy.max_norm_error);
   }
   std::printf("(first_order normalises exactly, q/|q|, after every step; exponential and the increment methods use\n"
               " the default policy, a first-order renormalisation every 8 updates; eigen normalises every step.)\n");
@@ -239,15 +265,24 @@ std::string json_percentiles(const Percentiles& p, bool with_p999) {
 }
 
 bool write_json(std::FILE* out, const Options& o, std::size_t samples, const std::vector<MethodResult>& rs,
-                const PacedResult& paced, const std::vector<Target>& ts, const Machine& m) {
+                const PacedResult& paced, const std::vector<Target>& ts, const Machine& m, const ScenarioInfo& info) {
   std::string j;
   j += "{\"rate_hz\": " + json_number(static_cast<double>(kRateHz)) + ", \"duration_s\": " + json_number(o.duration_s) +
        ", \"scalar\": " + json_string(o.use_float ? "float" : "double") + ",\n";
-  j += " \"scenario\": {\"name\": \"coning\", \"half_angle_rad\": " + json_number(static_cast<double>(kHalfAngle)) +
-       ", \"cone_rate_rad_s\": " + json_number(static_cast<double>(cone_rate())) +
-       ", \"cone_hz\": " + json_number(static_cast<double>(kConeHz)) +
-       ", \"samples\": " + std::to_string(samples) +
-       ", \"rate_sampling\": \"midpoint\", \"increments\": \"exact\"},\n";
+  if (info.name == "spline") {
+    j += " \"scenario\": {\"name\": \"spline\", \"knot_spacing_s\": " + json_number(static_cast<double>(kSplineKnotSpacing)) +
+         ", \"control_point_step_rad\": [" + json_number(static_cast<double>(kSplineMinStep)) + ", " +
+         json_number(static_cast<double>(kSplineMaxStep)) + "], \"seed\": " + std::to_string(kSplineSeed) +
+         ", \"max_rate_rad_s\": " + json_number(info.max_rate_rad_s) + ", \"samples\": " + std::to_string(samples) +
+         ", \"rate_sampling\": \"midpoint\", \"increments\": \"gauss-legendre-5\", \"quadrature_error_rad\": " +
+         json_number(info.quadrature_error_rad) + "},\n";
+  } else {
+    j += " \"scenario\": {\"name\": \"coning\", \"half_angle_rad\": " + json_number(static_cast<double>(kHalfAngle)) +
+         ", \"cone_rate_rad_s\": " + json_number(static_cast<double>(cone_rate())) +
+         ", \"cone_hz\": " + json_number(static_cast<double>(kConeHz)) +
+         ", \"samples\": " + std::to_string(samples) +
+         ", \"rate_sampling\": \"midpoint\", \"increments\": \"exact\"},\n";
+  }
   j += " \"methods\": [";
   for (std::size_t i = 0; i < rs.size(); ++i) {
     const MethodResult& r = rs[i];
@@ -300,13 +335,15 @@ bool write_json(std::FILE* out, const Options& o, std::size_t samples, const std
 
 /// The scenario's gyro rates as the CSV examples/imu_csv reads: t is the end of each sample
 /// interval, the rate its midpoint value; the comment lines give the true attitude change.
-bool write_csv(const std::string& path, std::size_t samples) {
+bool write_csv(const std::string& path, std::size_t samples, const std::string& scenario) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (f == nullptr) return false;
-  const auto motion = make_motion();
-  const Quaternion<long double> change =
-      motion.attitude_at_phase(0.0L).conjugate() * motion.attitude_at_phase(phase_after(samples));
-  std::fprintf(f, "# hamilton coning scenario (benchmarks/attitude_loop --write-csv): beta = 1 deg, cone 100 Hz,\n");
+  const Inputs<long double> in = make_inputs<long double>(samples, scenario);
+  const Quaternion<long double> change = in.truth(0).conjugate() * in.truth(samples);
+  if (scenario == "spline")
+    std::fprintf(f, "# hamilton spline scenario (benchmarks/attitude_loop --scenario spline --write-csv): cubic B-spline,\n");
+  else
+    std::fprintf(f, "# hamilton coning scenario (benchmarks/attitude_loop --write-csv): beta = 1 deg, cone 100 Hz,\n");
   std::fprintf(f, "# 10 kHz gyro; each row: t = end of the sample interval (s), body rate at its midpoint (rad/s).\n");
   std::fprintf(f, "# true attitude change over the %zu samples, w x y z: %.12f %.12f %.12f %.12f\n", samples,
                static_cast<double>(change.w()), static_cast<double>(change.x()), static_cast<double>(change.y()),
@@ -314,7 +351,7 @@ bool write_csv(const std::string& path, std::size_t samples) {
   std::fprintf(f, "t,wx,wy,wz\n");
   for (std::size_t k = 0; k < samples; ++k) {
     const long double t1 = static_cast<long double>(k + 1) * kSampleInterval;
-    const Vector3<long double> w = motion.body_rate_at_phase(phase_after(k) + 0.5L * kPhasePerSample);
+    const Vector3<long double>& w = in.rates[k];
     std::fprintf(f, "%.4f,%.15g,%.15g,%.15g\n", static_cast<double>(t1), static_cast<double>(w.x()),
                  static_cast<double>(w.y()), static_cast<double>(w.z()));
   }

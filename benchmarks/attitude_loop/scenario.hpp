@@ -1,15 +1,20 @@
 #pragma once
-// attitude_loop: the coning scenario (the analytic truth of tests/support/coning_oracle.hpp), the precomputed
-// gyro inputs, and each method's theoretical drift.
+// attitude_loop: the scenarios (coning, the default: the analytic truth of tests/support/coning_oracle.hpp;
+// spline: spline_scenario.hpp), the precomputed gyro inputs, and each method's theoretical drift
+// under the cone.
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "coning_oracle.hpp"
 #include "hamilton/coning.hpp"
 #include "hamilton/quaternion.hpp"
+#include "spline_scenario.hpp"
 
 namespace attitude_loop {
 
@@ -39,18 +44,22 @@ long double phase_after(std::size_t samples) {
 }
 constexpr long double kPhasePerSample = 2.0L * kPi / static_cast<long double>(kSamplesPerPeriod);
 
-/// The precomputed gyro data of the whole run, in the scalar under test.
+/// The precomputed gyro data of the whole run, in the scalar under test, and the truth.
 template <class T>
 struct Inputs {
+  std::string scenario = "coning";     // "coning" or "spline"
   std::vector<Vector3<T>> rates;       // ω at the midpoint of each sample interval (rad/s)
-  std::vector<Vector3<T>> increments;  // exact ∫ω over each sample interval (rad)
+  std::vector<Vector3<T>> increments;  // ∫ω over each sample interval (rad): exact (coning), quadrature (spline)
   T dt;                                // the sample interval (s)
   Quaternion<T> q0;                    // the true attitude at t = 0
+  std::function<Quaternion<long double>(std::size_t)> truth;  // the true attitude after n samples
+  long double quadrature_error = 0.0L;  // spline: max |GL5 − GL7| of an increment (rad), every 16th interval
+  long double max_rate = 0.0L;          // spline: max |ω_b| at the interval midpoints (rad/s)
   std::size_t size() const { return rates.size(); }
 };
 
 template <class T>
-Inputs<T> make_inputs(std::size_t samples) {
+Inputs<T> make_coning_inputs(std::size_t samples) {
   const auto motion = make_motion();
   Inputs<T> in;
   in.rates.resize(samples);
@@ -62,7 +71,40 @@ Inputs<T> make_inputs(std::size_t samples) {
   }
   in.dt = static_cast<T>(kSampleInterval);
   in.q0 = motion.attitude_at_phase(0.0L).template cast<T>();
+  in.truth = [motion](std::size_t n) { return motion.attitude_at_phase(phase_after(n)); };
   return in;
+}
+
+template <class T>
+Inputs<T> make_spline_inputs(std::size_t samples) {
+  const auto trajectory = std::make_shared<const SplineTrajectory>(samples, kSampleInterval);
+  const hamilton::RotationBSpline<long double>& s = trajectory->spline;
+  Inputs<T> in;
+  in.scenario = "spline";
+  in.rates.resize(samples);
+  in.increments.resize(samples);
+  for (std::size_t k = 0; k < samples; ++k) {
+    const long double t0 = static_cast<long double>(k) * kSampleInterval;
+    const long double t1 = static_cast<long double>(k + 1) * kSampleInterval;
+    const Vector3<long double> w = s.angular_velocity_body(0.5L * (t0 + t1));
+    const Vector3<long double> d = gauss_legendre_increment(s, t0, t1, 5);
+    if (k % 16 == 0)
+      in.quadrature_error = std::max(in.quadrature_error, (d - gauss_legendre_increment(s, t0, t1, 7)).norm());
+    in.max_rate = std::max(in.max_rate, w.norm());
+    in.rates[k] = w.template cast<T>();
+    in.increments[k] = d.template cast<T>();
+  }
+  in.dt = static_cast<T>(kSampleInterval);
+  in.q0 = s.attitude(0.0L).template cast<T>();
+  in.truth = [trajectory](std::size_t n) {
+    return trajectory->spline.attitude(static_cast<long double>(n) * kSampleInterval);
+  };
+  return in;
+}
+
+template <class T>
+Inputs<T> make_inputs(std::size_t samples, const std::string& scenario) {
+  return scenario == "spline" ? make_spline_inputs<T>(samples) : make_coning_inputs<T>(samples);
 }
 
 /// The drift each method should show (rad/s, magnitudes): `exact` from the oracle's
