@@ -167,7 +167,7 @@ struct RotationBSplineJacobians {
 
 /// What RotationBSpline::status() finds wrong with a spline's inputs, the first in this order.
 enum class RotationBSplineStatus {
-  ok,
+  ok,                        ///< no problem found
   too_few_control_points,    ///< fewer than Order: every evaluation is NaN
   bad_knot_spacing,          ///< Δt ≤ 0, NaN or Inf: every evaluation is NaN
   bad_start_time,            ///< t0 NaN or Inf: every evaluation is NaN
@@ -204,8 +204,8 @@ class RotationBSpline {
   static_assert(Order >= 2 && Order <= 8, "hamilton: RotationBSpline supports orders 2 to 8");
 
  public:
-  using Scalar = T;
-  static constexpr int kOrder = Order;
+  using Scalar = T;                     ///< the scalar type
+  static constexpr int kOrder = Order;  ///< the order k (degree k − 1)
 
   /// An invalid, empty spline (valid() false, evaluations NaN).
   RotationBSpline() noexcept = default;
@@ -224,6 +224,9 @@ class RotationBSpline {
   }
 
   /// A view of a contiguous container of Quaternion<T> (std::vector, std::array): data(), size().
+  /// @param control_points the container (not copied: it must outlive the spline and keep its storage)
+  /// @param t0 the start time (s)
+  /// @param dt the knot spacing Δt (s), > 0
   template <class Container, class = decltype(std::declval<const Container&>().data())>
   RotationBSpline(const Container& control_points, const T& t0, const T& dt) noexcept
       : RotationBSpline(control_points.data(), control_points.size(), t0, dt) {}
