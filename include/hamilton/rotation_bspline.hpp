@@ -277,8 +277,7 @@ class RotationBSpline {
       s = last;
     } else if (x >= T(1)) {
       if constexpr (std::is_floating_point_v<T>) {
-        using std::floor;
-        s = static_cast<std::size_t>(floor(x));
+        s = static_cast<std::size_t>(x);  // truncation is ⌊x⌋ for 1 ≤ x < n − Order (no libm floor call)
       } else {  // autodiff scalars: a binary search on comparisons (they compare by value)
         std::size_t lo = 1, hi = last;
         while (lo < hi) {
