@@ -10,7 +10,10 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 bash "$HAMILTON_ROOT/scripts/install-deps.sh"
 
 build_dir="$HAMILTON_ROOT/build"
-hamilton_configure "$build_dir" g++ -DCMAKE_BUILD_TYPE=Release -DHAMILTON_WERROR=ON -DBUILD_TESTING=ON
+# The header check (every public header compiled alone) is CI's own stage, for both compilers
+# and standards; here it would only repeat one of its four builds.
+hamilton_configure "$build_dir" g++ -DCMAKE_BUILD_TYPE=Release -DHAMILTON_WERROR=ON -DBUILD_TESTING=ON \
+  -DHAMILTON_HEADER_CHECK=OFF
 rm -f "$build_dir/compile-cost.tsv"
 build_start=$SECONDS
 hamilton_cpu_seconds
