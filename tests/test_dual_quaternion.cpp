@@ -189,9 +189,17 @@ TYPED_TEST(DualQuaternionTyped, ScLerpEndpointsConstantScrewAndSign) {
   for (int i = 0; i < 500; ++i) {
     const auto A = random_transform<T>(rng, 2.0), B = random_transform<T>(rng, 2.0);
     const DualQuaternion<T> a = from_rigid_transform(A), b = from_rigid_transform(B);
-    worst_end = std::max(worst_end, dq_diff(sclerp(a, b, T(0)), a) / Real(4) / Real(test::eps<T>()));
-    const DualQuaternion<T> e = sclerp(a, b, T(1));
-    worst_end = std::max(worst_end, std::min(dq_diff(e, b), dq_diff(e, -b)) / Real(4) / Real(test::eps<T>()));
+    // The ends are exact: a, and b in a's hemisphere (the shortest path's end).
+    const DualQuaternion<T> e0 = sclerp(a, b, T(0)), e1 = sclerp(a, b, T(1));
+    EXPECT_TRUE(e0.real() == a.real() && e0.dual() == a.dual());
+    const DualQuaternion<T> b_near = a.real().dot(b.real()) < T(0) ? -b : b;
+    EXPECT_TRUE(e1.real() == b_near.real() && e1.dual() == b_near.dual());
+    const DualQuaternion<T> e1m = sclerp(a, -b, T(1));
+    EXPECT_TRUE(e1m.real() == b_near.real() && e1m.dual() == b_near.dual());
+    // Next to the ends: within the log/exp rounding of the ends (the bounds of test_rigid_transform.cpp).
+    const T just_in = T(1) - std::numeric_limits<T>::epsilon();
+    worst_end = std::max(worst_end, dq_diff(sclerp(a, b, std::numeric_limits<T>::epsilon()), a) / Real(4) / Real(test::eps<T>()));
+    worst_end = std::max(worst_end, dq_diff(sclerp(a, b, just_in), b_near) / Real(4) / Real(test::eps<T>()));
     // Constant screw: the relative motion a* sclerp(s) has the axis of a* b and angle, pitch ∝ s.
     const ScrewParameters<T> total = to_screw(a.quaternion_conjugate() * b);
     if (total.angle < T(0.1)) continue;  // the axis is ill-conditioned at small angles (to_screw)
@@ -207,7 +215,7 @@ TYPED_TEST(DualQuaternionTyped, ScLerpEndpointsConstantScrewAndSign) {
   }
   worst_axis /= Real(test::eps<T>());
   worst_speed /= Real(test::eps<T>());
-  print_max<T>("sclerp endpoints", worst_end);
+  print_max<T>("sclerp next to the endpoints", worst_end);
   print_max<T>("sclerp screw axis / moment vs the total's", worst_axis);
   print_max<T>("sclerp angle, pitch vs s * total", worst_speed);
   print_max<T>("sclerp(a, -b) vs sclerp(a, b)", worst_sign);

@@ -227,6 +227,23 @@ TYPED_TEST(Perturbation, BadInput) {
   EXPECT_TRUE(right_jacobian(V3<T>(T(2 * kPiLD), T(0), T(0))).allFinite());
 }
 
+// A finite φ whose θ² overflows (issue: J_r was NaN there): the axis form, J_r → u uᵀ + O(1/θ).
+TYPED_TEST(Perturbation, JacobiansOfAHugeFiniteRotationVectorAreFinite) {
+  using T = TypeParam;
+  const T big = std::numeric_limits<T>::max() / T(4);  // θ² overflows in T for each φ below
+  for (const V3<T>& phi : {V3<T>(std::sqrt(big), T(-2) * std::sqrt(big), T(3) * std::sqrt(big)),
+                           V3<T>(big, T(-0.5) * big, T(0.25) * big), V3<T>(T(0), big * T(3), T(0))}) {
+    SCOPED_TRACE(::testing::Message() << "phi " << phi.transpose());
+    const M3<T> jr = right_jacobian(phi), jl = left_jacobian(phi);
+    ASSERT_TRUE(jr.allFinite() && jl.allFinite());
+    EXPECT_EQ(jl, jr.transpose());  // J_l(φ) = J_r(φ)ᵀ, exactly (the same terms, ± the skew part)
+    // u uᵀ from the long-double direction; the O(1/θ) terms are far below ε at these θ.
+    const V3<long double> u = phi.template cast<long double>() / phi.template cast<long double>().stableNorm();
+    const M3<long double> uut = u * u.transpose();
+    EXPECT_LE((jr.template cast<long double>() - uut).cwiseAbs().maxCoeff(), 4 * ld_eps<T>());
+  }
+}
+
 // --- Coefficients: series against closed forms (long double) ------------------------------------
 
 TEST(ExpJacobianTerms, SeriesAgreeWithClosedFormsAndAreContinuous) {

@@ -168,7 +168,9 @@ TYPED_TEST(RigidTransformTyped, PoseIntegrationAndScrewInterpolation) {
     // sclerp: endpoints and constant twist: right_minus(sclerp(s + h), sclerp(s)) = h log(a⁻¹ b).
     const auto a = random_transform<T>(rng, 2.0), b = random_transform<T>(rng, 2.0);
     EXPECT_EQ(sclerp(a, b, T(0)).coeffs(), a.coeffs());
-    const auto e = sclerp(a, b, T(1));
+    EXPECT_EQ(sclerp(a, b, T(1)).coeffs(), b.coeffs());  // both ends exact
+    // Next to the end: within the log/exp rounding.
+    const auto e = sclerp(a, b, T(1) - std::numeric_limits<T>::epsilon());
     worst_end = std::max({worst_end, Real(angular_distance(e.rotation(), b.rotation())) / Real(test::eps<T>()),
                           Real((e.translation() - b.translation()).norm()) / Real(4) / Real(test::eps<T>())});
     const Twist<T> total = right_minus(b, a);
@@ -183,11 +185,21 @@ TYPED_TEST(RigidTransformTyped, PoseIntegrationAndScrewInterpolation) {
     EXPECT_LE(angular_distance(m.rotation(), sclerp(a, b, T(0.5)).rotation()), tol<T>(64));
   }
   print_max<T>("100 right_plus steps vs exp of the whole twist", worst_int);
-  print_max<T>("sclerp(a, b, 1) vs b", worst_end);
+  print_max<T>("sclerp(a, b, 1 - eps) vs b", worst_end);
   print_max<T>("sclerp constant twist (increment vs total/10)", worst_speed);
   EXPECT_LE(worst_int, 400);  // 100 compositions, ≈ 2–4ε each, accumulating like a random walk or worse
   EXPECT_LE(worst_end, 16);    // log, exp and a product (≈ 16ε by the model above, with the same margins)
   EXPECT_LE(worst_speed, 16);  // two sclerps, a relative transform and a log: each a few ε
+}
+
+// Huge translations: the relative twist overflows, yet both ends are returned as given.
+TYPED_TEST(RigidTransformTyped, ScLerpEndsAreExactForHugeTranslations) {
+  using T = TypeParam;
+  const T huge = std::numeric_limits<T>::max() / T(2);
+  const RigidTransform<T> a(Quaternion<T>(T(1), T(0), T(0), T(0)), Vector3<T>(huge, T(0), T(0)));
+  const RigidTransform<T> b(Quaternion<T>(T(0), T(0), T(0), T(1)), Vector3<T>(-huge, T(1), T(0)));
+  EXPECT_EQ(sclerp(a, b, T(0)).coeffs(), a.coeffs());
+  EXPECT_EQ(sclerp(a, b, T(1)).coeffs(), b.coeffs());
 }
 
 TYPED_TEST(RigidTransformTyped, BadInputPropagates) {

@@ -313,8 +313,9 @@ template <class T>
 /// the shortest path (b is taken with the sign of a's hemisphere): the motion at constant
 /// speed about and along one screw axis. Evaluated as from_rigid_transform(sclerp(A, B, s)) on
 /// the transforms (a exp(s log(a⁻¹ b)) in SE(3), the same screw motion), accurate for any
-/// relative angle including 0. s = 0 gives a (its sign kept) to rounding. Unit inputs; NaN
-/// propagates.
+/// relative angle including 0. The ends are exact: s = 0 returns a, and s = 1 returns b, or −b
+/// when b's real part lies in the other hemisphere from a's (the shortest path's end: the same
+/// transform). Unit inputs; NaN propagates.
 /// @param a the dual quaternion at s = 0
 /// @param b the dual quaternion at s = 1
 /// @param s the interpolation parameter
@@ -322,6 +323,10 @@ template <class T>
 template <class T>
 [[nodiscard]] inline DualQuaternion<T> sclerp(const DualQuaternion<T>& a, const DualQuaternion<T>& b,
                                               const T& s) noexcept {
+  if constexpr (std::is_floating_point_v<T>) {  // not for autodiff scalars: d/ds must survive at the ends
+    if (s == T(0)) return a;
+    if (s == T(1)) return a.real().dot(b.real()) < T(0) ? -b : b;
+  }
   return from_rigid_transform(sclerp(to_rigid_transform(a), to_rigid_transform(b), s));
 }
 

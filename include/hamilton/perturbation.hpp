@@ -212,6 +212,26 @@ Matrix3<T> identity_plus_skew_terms(const T& x, const T& y, const T& z, const T&
   return m;
 }
 
+/// J_r (sign = −1) or J_l (sign = +1) when θ² = |φ|² overflows (|φ| ≳ 1.3e154 in double, 1.8e19
+/// in float): the axis form I + sign ((1 − cos θ)/θ) [u]× + (1 − sin θ/θ) [u]×² with u = φ/θ,
+/// from φ rescaled by a power of two (θ itself may still be finite). θ = +Inf gives the limit
+/// u uᵀ. The rare path of right_jacobian / left_jacobian; floating-point scalars only.
+template <class T>
+Matrix3<T> exp_jacobian_overflow(const T& x, const T& y, const T& z, const T& sign) noexcept {
+  using std::cos;
+  using std::sin;
+  using std::sqrt;
+  Vector3<T> u(x, y, z);
+  const T largest = max_magnitude(T(0), x, y, z);
+  const T r = sqrt(rescale_vector(u));       // u's largest component now in [1, 2)
+  const T theta = largest * (r / max_magnitude(T(0), u.x(), u.y(), u.z()));
+  u /= r;
+  const bool limit = !(theta <= largest_finite<T>());
+  const T a = limit ? T(0) : (T(1) - cos(theta)) / theta;
+  const T b = limit ? T(1) : T(1) - sin(theta) / theta;
+  return identity_plus_skew_terms(u.x(), u.y(), u.z(), sign * a, b);
+}
+
 }  // namespace detail
 
 /// The right Jacobian of SO(3), J_r(φ), with Exp(φ + δ) ≈ Exp(φ) Exp(J_r(φ) δ) for small δ
@@ -219,9 +239,10 @@ Matrix3<T> identity_plus_skew_terms(const T& x, const T& y, const T& z, const T&
 ///   J_r(φ) = I − (1 − cos θ)/θ² [φ]× + (θ − sin θ)/θ³ [φ]×²,   θ = |φ|.
 /// In hamilton's terms: from_rotation_vector(φ + δ) ≈ right_plus(from_rotation_vector(φ), J_r(φ) δ).
 /// Series below θ = 1 (detail::kExpJacobianSeriesLimit): exact I at φ = 0, a few ε for every θ.
-/// @param phi a rotation vector (rad), any length.
+/// @param phi a rotation vector (rad), any finite length.
 /// @return the 3×3 matrix J_r(φ); det J_r = 2(1 − cos θ)/θ², zero at θ = 2πk (k ≥ 1).
-/// Bad input: NaN/Inf components give NaN entries.
+/// Bad input: NaN/Inf components give NaN entries. A finite φ whose θ² overflows takes the axis
+/// form (finite, → u uᵀ as θ grows), not NaN.
 template <class VectorDerived>
 [[nodiscard]] Matrix3<typename VectorDerived::Scalar> right_jacobian(
     const Eigen::MatrixBase<VectorDerived>& phi) noexcept {
@@ -229,7 +250,13 @@ template <class VectorDerived>
   using T = typename VectorDerived::Scalar;
   const auto& p = phi.derived();
   const T x = p.coeff(0), y = p.coeff(1), z = p.coeff(2);
-  const detail::ExpJacobianTerms<T> t = detail::exp_jacobian_terms(x * x + y * y + z * z);
+  const T theta_sq = x * x + y * y + z * z;
+  if constexpr (std::is_floating_point_v<T>) {
+    if (theta_sq > detail::largest_finite<T>() && detail::max_magnitude(T(0), x, y, z) <= detail::largest_finite<T>()) {
+      return detail::exp_jacobian_overflow(x, y, z, T(-1));  // rare: θ² overflows, φ finite
+    }
+  }
+  const detail::ExpJacobianTerms<T> t = detail::exp_jacobian_terms(theta_sq);
   return detail::identity_plus_skew_terms(x, y, z, T(-t.a), t.b);
 }
 
@@ -237,9 +264,9 @@ template <class VectorDerived>
 /// Exp(φ + δ) ≈ Exp(J_l(φ) δ) Exp(φ) (Sola et al. 2018, eq. 145; Barfoot 2017, Sec. 7.1.5):
 ///   J_l(φ) = I + (1 − cos θ)/θ² [φ]× + (θ − sin θ)/θ³ [φ]×².
 /// In hamilton's terms: from_rotation_vector(φ + δ) ≈ left_plus(from_rotation_vector(φ), J_l(φ) δ).
-/// @param phi a rotation vector (rad), any length.
+/// @param phi a rotation vector (rad), any finite length.
 /// @return the 3×3 matrix J_l(φ).
-/// Bad input: NaN/Inf components give NaN entries.
+/// Bad input: NaN/Inf components give NaN entries; a finite φ whose θ² overflows: as right_jacobian.
 template <class VectorDerived>
 [[nodiscard]] Matrix3<typename VectorDerived::Scalar> left_jacobian(
     const Eigen::MatrixBase<VectorDerived>& phi) noexcept {
@@ -247,7 +274,13 @@ template <class VectorDerived>
   using T = typename VectorDerived::Scalar;
   const auto& p = phi.derived();
   const T x = p.coeff(0), y = p.coeff(1), z = p.coeff(2);
-  const detail::ExpJacobianTerms<T> t = detail::exp_jacobian_terms(x * x + y * y + z * z);
+  const T theta_sq = x * x + y * y + z * z;
+  if constexpr (std::is_floating_point_v<T>) {
+    if (theta_sq > detail::largest_finite<T>() && detail::max_magnitude(T(0), x, y, z) <= detail::largest_finite<T>()) {
+      return detail::exp_jacobian_overflow(x, y, z, T(1));  // rare: θ² overflows, φ finite
+    }
+  }
+  const detail::ExpJacobianTerms<T> t = detail::exp_jacobian_terms(theta_sq);
   return detail::identity_plus_skew_terms(x, y, z, t.a, t.b);
 }
 
@@ -262,7 +295,7 @@ template <class VectorDerived>
 /// @return the 3×3 matrix J_r⁻¹(φ) = J_r(φ)⁻¹.
 /// Bad input: J_r is singular at θ = 2πk (k ≥ 1): there the result is ±Inf/NaN, and near it
 /// the entries grow like 4/(2π − θ) (the matrix is ill-conditioned, not inaccurate). NaN/Inf
-/// components give NaN entries.
+/// components give NaN entries, and so does a finite φ whose θ² overflows (far outside |φ| < 2π).
 template <class VectorDerived>
 [[nodiscard]] Matrix3<typename VectorDerived::Scalar> right_jacobian_inverse(
     const Eigen::MatrixBase<VectorDerived>& phi) noexcept {

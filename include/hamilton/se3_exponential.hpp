@@ -166,9 +166,11 @@ template <class A, class B>
 /// (helical) motion from a (s = 0) to b (s = 1): the rotation turns about a fixed screw axis
 /// while translating along it, both at constant speed (Kavan et al. 2008's ScLERP, which is
 /// this on dual quaternions). Shortest path (the relative rotation angle is in [0, π]).
-/// s = 0 gives a exactly; s = 1 gives b within a few ε (rotation possibly −q_b). At a relative
-/// half turn the screw direction is the one of the relative quaternion's vector part. Unit
-/// rotations; NaN propagates.
+/// The ends are exact: s = 0 returns a and s = 1 returns b, bit for bit (also when the twist of a
+/// huge relative translation overflows). At a relative half turn the screw direction is the one
+/// of the relative quaternion's vector part. Unit rotations; NaN propagates. Range: the relative
+/// twist must be finite (translations below about max/4 of T); beyond it, and for s so large that
+/// s·twist overflows, the result is non-finite.
 /// @param a the transform at s = 0
 /// @param b the transform at s = 1
 /// @param s the interpolation parameter (outside [0, 1]: extrapolation along the same screw)
@@ -177,7 +179,12 @@ template <class A, class B>
 [[nodiscard]] inline RigidTransform<typename A::Scalar> sclerp(const RigidTransformBase<A>& a,
                                                                const RigidTransformBase<B>& b,
                                                                const typename A::Scalar& s) noexcept {
-  return a * from_twist(Twist<typename A::Scalar>(s * to_twist(relative_transform(a, b))));
+  using S = typename A::Scalar;
+  if constexpr (std::is_floating_point_v<S>) {  // not for autodiff scalars: d/ds must survive at the ends
+    if (s == S(0)) return RigidTransform<S>(a);
+    if (s == S(1)) return RigidTransform<S>(b);
+  }
+  return a * from_twist(Twist<S>(s * to_twist(relative_transform(a, b))));
 }
 
 }  // namespace hamilton
