@@ -228,6 +228,14 @@ TYPED_TEST(RigidTransformTyped, CheckedMatrixStatuses) {
   m = h;
   m.col(2) *= T(-1);  // reflection
   EXPECT_EQ(checked_from_homogeneous_matrix(m).status, S::reflection);
+  // A reflection and a rotation with entries so large that det R overflows (±Inf or NaN): the
+  // sign still decides (reflection; scaled for the rotation), not "singular".
+  const T huge = std::sqrt(std::numeric_limits<T>::max());
+  m.template topLeftCorner<3, 3>() *= huge;
+  EXPECT_EQ(checked_from_homogeneous_matrix(m).status, S::reflection);
+  m = h;
+  m.template topLeftCorner<3, 3>() *= huge;
+  EXPECT_EQ(checked_from_homogeneous_matrix(m).status, S::scaled);
   m = h;
   m(3, 0) = T(0.25);  // projective
   EXPECT_EQ(checked_from_homogeneous_matrix(m).status, S::bad_last_row);

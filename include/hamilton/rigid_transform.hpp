@@ -465,8 +465,9 @@ template <class T>
 }  // namespace detail
 
 /// from_homogeneous_matrix with the input checked, in this order: non-finite entries, last row
-/// (0 0 0 1) within tol, |det R| > tol, det R > 0, orthogonal columns, unit columns (each within
-/// tol, entry-wise on RᵀR − I). For ok the rotation is from_rotation_matrix(R) (canonical);
+/// (0 0 0 1) within tol, |det R| > tol, det R > 0, orthogonal columns (the cosine between any two
+/// within tol), unit columns (entry-wise on RᵀR − I within tol). Entries so large that det R or
+/// RᵀR overflow are still classified (reflection by the sign of det R, scaled or sheared). For ok the rotation is from_rotation_matrix(R) (canonical);
 /// for sheared or scaled it is nearest_rotation_quaternion(R) (a repair the caller may accept or
 /// not) with the matrix's translation; otherwise all-NaN. The default tol (Eigen's
 /// dummy_precision: 1e-12 double, 1e-5 float) accepts any matrix built in T arithmetic from a
@@ -492,9 +493,20 @@ template <class MatrixDerived>
   const S det = r.determinant();
   const S last = (m.row(3) - Eigen::Matrix<S, 1, 4>(S(0), S(0), S(0), S(1))).cwiseAbs().maxCoeff();
   if (!(last <= tol)) return {detail::nan_transform<S>(), RigidTransformStatus::bad_last_row, orth, det};
-  if (!(abs(det) > tol)) return {detail::nan_transform<S>(), RigidTransformStatus::singular, orth, det};
-  if (det < S(0)) return {detail::nan_transform<S>(), RigidTransformStatus::reflection, orth, det};
-  const S off = std::max({abs(g(0, 1)), abs(g(0, 2)), abs(g(1, 2))});
+  // Finite entries whose determinant overflows (±Inf, or NaN from Inf − Inf) are far from
+  // singular; the sign then comes from a copy scaled by powers of two, row and column.
+  const bool det_overflows = !(abs(det) <= detail::largest_finite<S>());
+  if (!det_overflows && !(abs(det) > tol)) return {detail::nan_transform<S>(), RigidTransformStatus::singular, orth, det};
+  const S det_sign = det_overflows ? detail::determinant_sign(r) : det;
+  if (det_sign < S(0)) return {detail::nan_transform<S>(), RigidTransformStatus::reflection, orth, det};
+  // Shear: the cosines between columns, |cᵢ·cⱼ| / (|cᵢ||cⱼ|), so a uniform scale of any size is
+  // "scaled", never "sheared" (from a copy scaled by a power of two when RᵀR overflows).
+  using std::sqrt;
+  Matrix3<S> rs = r;
+  if (!(orth <= detail::largest_finite<S>())) detail::rescale_matrix(rs);
+  const Matrix3<S> gs = rs.transpose() * rs;
+  const S off = std::max({abs(gs(0, 1)) / sqrt(gs(0, 0) * gs(1, 1)), abs(gs(0, 2)) / sqrt(gs(0, 0) * gs(2, 2)),
+                          abs(gs(1, 2)) / sqrt(gs(1, 1) * gs(2, 2))});
   if (!(off <= tol)) return {RigidTransform<S>(nearest_rotation_quaternion(r), t), RigidTransformStatus::sheared, orth, det};
   if (!(orth <= tol)) return {RigidTransform<S>(nearest_rotation_quaternion(r), t), RigidTransformStatus::scaled, orth, det};
   return {RigidTransform<S>(from_rotation_matrix(r), t), RigidTransformStatus::ok, orth, det};
