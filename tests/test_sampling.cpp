@@ -542,6 +542,26 @@ void check_group(const std::array<Quaternion<T>, N>& g, RotationGroup which, con
   EXPECT_GE(est, group_covering_radius<T>(which) * T(0.97));  // a lower bound: measured 0.1-1.5 % low
 }
 
+// The measures normalise their inputs first, at any scale: |q|² overflowing or underflowing
+// (components still normal numbers, scaled by powers of two) gives the unit set's answers.
+TYPED_TEST(Sampling, MeasuresAreScaleFreeOverTheWholeRange) {
+  using T = TypeParam;
+  const auto unit = icosahedral_group<T>();
+  const T unit_sep = min_separation(unit);
+  std::mt19937_64 g0(test::test_seed());
+  const T unit_cov = covering_radius(unit, 2000, g0);
+  const int big = std::numeric_limits<T>::max_exponent - 2;                           // |q|² overflows
+  const int small = std::numeric_limits<T>::min_exponent + std::numeric_limits<T>::digits;  // |q|² underflows
+  for (const int e : {big, small}) {
+    SCOPED_TRACE(::testing::Message() << "scale 2^" << e);
+    std::vector<Quaternion<T>> scaled;
+    for (const auto& q : unit) scaled.push_back(q * std::ldexp(T(1), e));
+    EXPECT_EQ(min_separation(scaled), unit_sep);
+    std::mt19937_64 g(test::test_seed());
+    EXPECT_EQ(covering_radius(scaled, 2000, g), unit_cov);
+  }
+}
+
 TYPED_TEST(Sampling, FiniteGroupsAreClosedDistinctAndExact) {
   using T = TypeParam;
   SCOPED_TRACE(test::seed_trace());

@@ -556,7 +556,15 @@ PointCloud<T> normalized_points(InputIt first, InputIt last) {
   using std::isfinite;
   PointCloud<T> c;
   for (; first != last; ++first) {
-    const Quaternion<T> q = canonical(Quaternion<T>(*first).normalized());
+    Quaternion<T> in(*first);
+    if (!in_normal_range(in.squared_norm())) {  // rare: |q|² over/underflows; scale by a power of two first
+      const T m = max_magnitude(in.w(), in.x(), in.y(), in.z());
+      if (m > T(0) && m <= largest_finite<T>()) {
+        const Rescale<T> r = rescale_by(m);
+        in = Quaternion<T>(r(in.w()), r(in.x()), r(in.y()), r(in.z()));
+      }
+    }
+    const Quaternion<T> q = canonical(in.normalized());
     if (!isfinite(q.w()) || !isfinite(q.x()) || !isfinite(q.y()) || !isfinite(q.z())) c.ok = false;
     c.p.push_back({q.w(), q.x(), q.y(), q.z()});
   }
