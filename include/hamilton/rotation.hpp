@@ -324,6 +324,7 @@ template <class A>
   using std::sqrt;
   using T = typename A::Scalar;
   const Quaternion<T> c = canonical(q);
+  if (isnan(c.w())) return {Vector3<T>::Constant(c.w()), c.w()};  // a NaN w: no axis either (all-NaN)
   const T n2 = detail::vec_squared_norm(c);
   if (!(n2 < detail::smallest_normal<T>()) && !(n2 > detail::largest_finite<T>())) {  // usual; NaN too
     const T n = sqrt(n2);
@@ -334,7 +335,7 @@ template <class A>
   T m = abs(c.x());
   if (abs(c.y()) > m) m = abs(c.y());
   if (abs(c.z()) > m) m = abs(c.z());
-  if (m == T(0)) return {Vector3<T>::UnitX(), isnan(c.w()) ? c.w() : T(0)};  // NaN w stays visible
+  if (m == T(0)) return {Vector3<T>::UnitX(), T(0)};
   const Vector3<T> s = c.vec() / m;
   const T ns = s.norm();  // in [1, √3]
   return {s / ns, T(2) * atan2(m * ns, c.w())};
