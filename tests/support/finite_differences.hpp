@@ -32,3 +32,21 @@ Eigen::Matrix<long double, Rows, Cols> central_difference(const F& f, long doubl
 }
 
 }  // namespace hamilton::test
+
+namespace hamilton::test {
+
+/// f′(0) of a curve f: long double → Eigen::Matrix<long double, Rows, 1> by the 6th-order
+/// one-sided difference on 0, s·h, …, 6s·h (s = +1: forward, −1: backward), in long double:
+///   f′(0) ≈ s (−147f₀ + 360f₁ − 450f₂ + 400f₃ − 225f₄ + 72f₅ − 10f₆)/(60h),
+/// truncation h⁶ f⁽⁷⁾/7, rounding ≈ 28 ε_ld |f|/h. For derivatives at a point where f is smooth on
+/// one side only (a spline's knot).
+template <int Rows, class F>
+Eigen::Matrix<long double, Rows, 1> one_sided_difference(const F& f, int side, long double h = kCentralDifferenceStep) {
+  static constexpr long double c[] = {-147, 360, -450, 400, -225, 72, -10};
+  Eigen::Matrix<long double, Rows, 1> d = Eigen::Matrix<long double, Rows, 1>::Zero();
+  const long double sh = static_cast<long double>(side) * h;
+  for (int k = 0; k < 7; ++k) d += c[k] * Eigen::Matrix<long double, Rows, 1>(f(static_cast<long double>(k) * sh));
+  return d / (60.0L * sh);
+}
+
+}  // namespace hamilton::test

@@ -77,4 +77,25 @@ template <class T>
   return (k.k1 * d) * u + (k.k2 * d) * theta.cross(u) + beta * theta_dot.cross(u);
 }
 
+/// ∂/∂θ̇ of right_jacobian_rate_times(θ, θ̇) at fixed θ (the function is quadratic in θ̇): for
+/// Newton's method on the spline's rate equations. Column j is the derivative along e_j:
+///   (θ·δ)(k₁ u + k₂ θ × u) + d (k₁ θ × δ + k₂ θ × (θ × δ)) + β (δ × u + θ̇ × (θ × δ)).
+template <class T>
+[[nodiscard]] inline Matrix3<T> right_jacobian_rate_times_derivative(const Vector3<T>& theta,
+                                                                     const Vector3<T>& theta_dot) noexcept {
+  const T theta_sq = theta.squaredNorm();
+  const RightJacobianRateTerms<T> k = right_jacobian_rate_terms(theta_sq);
+  const T beta = exp_jacobian_terms(theta_sq).b;
+  const Vector3<T> u = theta.cross(theta_dot);
+  const Vector3<T> first = k.k1 * u + k.k2 * theta.cross(u);
+  const T d = theta.dot(theta_dot);
+  Matrix3<T> m;
+  for (int j = 0; j < 3; ++j) {
+    const Vector3<T> e = Vector3<T>::Unit(j);
+    const Vector3<T> te = theta.cross(e);
+    m.col(j) = theta(j) * first + d * (k.k1 * te + k.k2 * theta.cross(te)) + beta * (e.cross(u) + theta_dot.cross(te));
+  }
+  return m;
+}
+
 }  // namespace hamilton::detail
