@@ -31,6 +31,7 @@
 
 #include <Eigen/Core>
 
+#include "hamilton/detail/constants.hpp"
 #include "hamilton/exponential.hpp"
 #include "hamilton/interpolation.hpp"
 #include "hamilton/quaternion.hpp"
@@ -112,6 +113,7 @@ struct SquadControlPoints {
   Quaternion<T> before;  ///< sᵢ⁻: s1 of the segment ending at qᵢ
   Quaternion<T> after;   ///< sᵢ⁺: s0 of the segment starting at qᵢ
   Vector3<T> omega_b;    ///< the body rate ωᵢ (rad/s) squad then has at qᵢ on both sides
+  bool continuous;       ///< both offsets |Δ₊ωᵢ − Lᵢ⁺|/2 and |Δ₋ωᵢ + Lᵢ⁻|/2 below π: only then is the rate ωᵢ on both sides (Log aliases past a half turn)
 };
 
 /// Control points of key qᵢ for unequal key times (see the header comment): with these, squad
@@ -123,6 +125,9 @@ struct SquadControlPoints {
 /// @param dt_prev tᵢ − tᵢ₋₁ (s, > 0)
 /// @param dt_next tᵢ₊₁ − tᵢ (s, > 0)
 /// @return sᵢ⁻, sᵢ⁺ (unit, on q's side) and ωᵢ.
+/// Range: C¹ while the offsets (Δ₊ωᵢ − Lᵢ⁺)/2 and (Δ₋ωᵢ + Lᵢ⁻)/2 are below a half turn (the
+/// `continuous` flag): squad's tangent L + 2 Log(q* s) cannot exceed it. Very unequal spacing
+/// around a fast key (ωᵢ set by the short side, times the long side's Δ) breaks it; add keys.
 /// Bad input: dt ≤ 0, NaN or Inf give meaningless or NaN points (not checked: no branch);
 /// neighbours a half turn away as squad_control_point.
 template <class A, class B, class C>
@@ -133,9 +138,10 @@ template <class A, class B, class C>
   const Vector3<T> l_next = to_rotation_vector(q.conjugate() * q_next);
   const Vector3<T> l_prev = to_rotation_vector(q.conjugate() * q_prev);
   const Vector3<T> omega = (l_next * (dt_prev / dt_next) - l_prev * (dt_next / dt_prev)) / (dt_prev + dt_next);
-  const Quaternion<T> before = q * from_rotation_vector(Vector3<T>((omega * dt_prev + l_prev) * T(-0.5)));
-  const Quaternion<T> after = q * from_rotation_vector(Vector3<T>((omega * dt_next - l_next) * T(0.5)));
-  return {before, after, omega};
+  const Vector3<T> v_before = (omega * dt_prev + l_prev) * T(-0.5), v_after = (omega * dt_next - l_next) * T(0.5);
+  const T pi_sq = detail::pi<T>() * detail::pi<T>();
+  const bool continuous = v_before.squaredNorm() < pi_sq && v_after.squaredNorm() < pi_sq;
+  return {q * from_rotation_vector(v_before), q * from_rotation_vector(v_after), omega, continuous};
 }
 
 }  // namespace hamilton
