@@ -12,3 +12,10 @@ if(BUILD_TESTING AND TARGET example_hello_quaternion)
   set_tests_properties(example.hello_quaternion PROPERTIES
     PASS_REGULAR_EXPRESSION "q = \\(0\\.7071, 0\\.0000, 0\\.0000, 0\\.7071\\), x -> \\(-?0\\.0000, 1\\.0000, -?0\\.0000\\)")
 endif()
+
+# The README's camera pan: the spline's feed-forward rate must track its own attitude (open loop).
+if(BUILD_TESTING AND TARGET example_camera_pan)
+  add_test(NAME example.camera_pan COMMAND example_camera_pan)
+  set_tests_properties(example.camera_pan PROPERTIES
+    PASS_REGULAR_EXPRESSION "tracking error, feed-forward only: [0-9.]+e-0[5-9] rad")
+endif()
