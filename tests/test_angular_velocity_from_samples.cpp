@@ -115,7 +115,7 @@ TEST(AngularVelocityFromSamples, ConstantRateIsExactToRounding) {
     for (int k = 0; k < 9; ++k) {
       s.t.push_back(static_cast<double>(t));
       s.q.push_back((q0 * from_rotation_vector(Vector3<LD>(w * static_cast<LD>(s.t.back())))).cast<double>());
-      const LD step = dt(rng);
+      const LD step = static_cast<LD>(dt(rng));
       h_min = std::min(h_min, step);
       t += step;
     }

@@ -174,8 +174,8 @@ TEST(Squad, TangentIsExactForQuadraticAngle) {
   MaxErrorInEps e{"ωᵢ − ψ′(tᵢ) n̂, quadratic angle (eps·S)"};
   for (int c = 0; c < 10000; ++c) {
     const Vector3<LD> n = test::random_unit_vector<LD>(rng);
-    const LD a = coef(rng), b = curv(rng), t0 = start(rng);
-    const LD t1 = t0 + dt(rng), t2 = t1 + dt(rng);
+    const LD a = static_cast<LD>(coef(rng)), b = static_cast<LD>(curv(rng)), t0 = static_cast<LD>(start(rng));
+    const LD t1 = t0 + static_cast<LD>(dt(rng)), t2 = t1 + static_cast<LD>(dt(rng));
     const auto psi = [&](LD t) { return a * t + b * t * t; };
     const auto q = [&](LD t) { return from_rotation_vector(V3L(n * psi(t))).cast<double>(); };
     const SquadControlPoints<double> s = squad_control_points(q(t0), q(t1), q(t2), static_cast<double>(t1 - t0),
