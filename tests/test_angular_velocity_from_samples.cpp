@@ -23,6 +23,12 @@
 namespace hamilton {
 namespace {
 
+/// The largest |component| of a vector (or vector expression), as a long double.
+template <class V>
+long double max_abs(const V& v) {
+  return static_cast<long double>(v.cwiseAbs().maxCoeff());
+}
+
 using LD = long double;
 using test::make_rng;
 using test::MaxErrorInEps;
@@ -126,8 +132,8 @@ TEST(AngularVelocityFromSamples, ConstantRateIsExactToRounding) {
     // Scale: a sample's rounding (≈ ε rad) over the smallest interval, times the stencil's gain.
     const LD scale = test::ld_eps<double>() / h_min;
     for (int k = 0; k < 9; ++k) {
-      e2.add((out2[static_cast<std::size_t>(k)].cast<LD>() - w).cwiseAbs().maxCoeff() / scale);
-      e4.add((out4[static_cast<std::size_t>(k)].cast<LD>() - w).cwiseAbs().maxCoeff() / scale);
+      e2.add(max_abs((out2[static_cast<std::size_t>(k)].cast<LD>() - w)) / scale);
+      e4.add(max_abs((out4[static_cast<std::size_t>(k)].cast<LD>() - w)) / scale);
     }
   }
   e2.print();
@@ -161,7 +167,7 @@ TEST(AngularVelocityFromSamples, ManifoldFormBeatsNaiveComponentDifferences) {
   std::vector<Vector3<double>> wf(s.q.size());
   ASSERT_EQ(angular_velocity_from_samples(flipped.t.data(), flipped.q.data(), s.q.size(), wf.data()),
             SampledRateStatus::ok);
-  for (std::size_t k = 0; k < s.q.size(); ++k) EXPECT_LE((wf[k] - w[k]).cwiseAbs().maxCoeff(), 1e-15) << k;
+  for (std::size_t k = 0; k < s.q.size(); ++k) EXPECT_LE(max_abs((wf[k] - w[k])), 1e-15) << k;
 }
 
 TEST(AngularVelocityFromSamples, BadInput) {
@@ -198,7 +204,7 @@ TEST(AngularVelocityFromSamples, BadInput) {
   ASSERT_EQ(angular_velocity_from_samples(scaled.t.data(), scaled.q.data(), 6, b.data(), DifferenceOrder::second,
                                           RateFrame::nav),
             SampledRateStatus::ok);
-  for (std::size_t k = 0; k < 6; ++k) EXPECT_LE((a[k] - b[k]).cwiseAbs().maxCoeff(), 1e-14) << k;
+  for (std::size_t k = 0; k < 6; ++k) EXPECT_LE(max_abs((a[k] - b[k])), 1e-14) << k;
 }
 
 }  // namespace

@@ -28,6 +28,12 @@
 namespace hamilton {
 namespace {
 
+/// The largest |component| of a vector (or vector expression), as a long double.
+template <class V>
+long double max_abs(const V& v) {
+  return static_cast<long double>(v.cwiseAbs().maxCoeff());
+}
+
 using LD = long double;
 using V3L = Eigen::Matrix<LD, 3, 1>;
 using test::Keyframes;
@@ -35,7 +41,7 @@ using test::make_rng;
 using test::MaxErrorInEps;
 using test::seed_trace;
 
-constexpr LD kEpsD = std::numeric_limits<double>::epsilon();
+constexpr LD kEpsD = static_cast<LD>(std::numeric_limits<double>::epsilon());
 
 template <class T>
 struct Built {
@@ -107,7 +113,7 @@ Differences differences(const RotationSpline<LD>& s, LD t, int side, LD h, LD h_
 }
 
 LD err(const Vector3<double>& got, const V3L& ref, LD scale) {
-  return (got.cast<LD>() - ref).cwiseAbs().maxCoeff() / (scale * kEpsD);
+  return max_abs((got.cast<LD>() - ref)) / (scale * kEpsD);
 }
 
 // --- interpolation ---------------------------------------------------------------------------
@@ -144,7 +150,9 @@ TEST(RotationSpline, InterpolatesEveryKeyExactlyWithResolvedSigns) {
 // spline built from the same keys. The difference's own error is measured by the same check on
 // the long-double spline (≤ 5.7 ε·S, ≤ 3 ε·A): 1.8/h times the long-double evaluation's rounding,
 // whose largest part is t + d rounding to ulp(t) (t ≤ 20 s). The double spline's error adds its
-// construction (a block-tridiagonal solve, condition ≈ π) and its evaluation.
+// construction (a block-tridiagonal solve, condition ≈ π) and its evaluation, whose θ̇ = 3aτ² +
+// 2bτ + ωᵢ sums terms of up to ≈ 22 S (see the continuity test): bound 24 + 8 = 32 ε·S (the same
+// reasoning for θ̈ = 6aτ + 2b in units of A).
 TEST(RotationSpline, DerivativesMatchLongDoubleDifferences) {
   SCOPED_TRACE(seed_trace());
   auto rng = make_rng();
@@ -172,8 +180,8 @@ TEST(RotationSpline, DerivativesMatchLongDoubleDifferences) {
       e_n.add(err(b.spline().angular_velocity_nav(t), d.omega_n, S));
       e_a.add(err(b.spline().angular_acceleration_body(t), d.alpha_b, A));
       const LD tl = static_cast<LD>(t);
-      f_w.add((bl.spline().angular_velocity_body(tl) - d.omega_b).cwiseAbs().maxCoeff() / (S * kEpsD));
-      f_a.add((bl.spline().angular_acceleration_body(tl) - d.alpha_b).cwiseAbs().maxCoeff() / (A * kEpsD));
+      f_w.add(max_abs((bl.spline().angular_velocity_body(tl) - d.omega_b)) / (S * kEpsD));
+      f_a.add(max_abs((bl.spline().angular_acceleration_body(tl) - d.alpha_b)) / (A * kEpsD));
       // evaluate() is the three members in one pass.
       const RotationSplineState<double> st = b.spline().evaluate(t);
       EXPECT_EQ(st.attitude, b.spline().attitude(t));
@@ -186,17 +194,18 @@ TEST(RotationSpline, DerivativesMatchLongDoubleDifferences) {
   e_a.print();
   f_w.print();
   f_a.print();
-  EXPECT_LE(e_w.value, 12.0L);  // measured 7.9 (seed 20261213)
-  EXPECT_LE(e_n.value, 12.0L);
-  EXPECT_LE(e_a.value, 12.0L);  // measured 7.2, the same at every step from 5e-4 to 3e-3: the spline's own
-  EXPECT_LE(f_w.value, 8.0L);   // the formulas themselves: the difference's own error
-  EXPECT_LE(f_a.value, 8.0L);
+  EXPECT_LE(e_w.value, 32.0L);  // measured 7.9 (g++ 12), 12.9 (clang++ 14)
+  EXPECT_LE(e_n.value, 32.0L);  // 7.9, 10.9
+  EXPECT_LE(e_a.value, 32.0L);  // 7.2, 7.1: the same at every step from 5e-4 to 3e-3, the spline's own
+  EXPECT_LE(f_w.value, 8.0L);   // the formulas themselves: the difference's own error (5.7, 6.8)
+  EXPECT_LE(f_a.value, 8.0L);   // 3.0, 2.5
 }
 
 // At the knots and ends, one-sided differences (6th order, h = 3e-3/S and 2e-3/S, again the
 // steps of least error) from each side against the analytic value at the knot: both sides agree
 // with it, which is C¹ and C² seen from outside. The stencil's rounding gain is 28/h, 15× the
-// central one's: its own error is ≈ 15 × the 1.7 ε of the central check, hence the bound.
+// central one's 1.8/h, so its own error is up to 15× the central check's (measured ≤ 43 ε); the
+// bound is 64, the spline's own ≤ 24 included.
 TEST(RotationSpline, DerivativesAtKnotsAndEndsFromBothSides) {
   SCOPED_TRACE(seed_trace());
   auto rng = make_rng();
@@ -224,9 +233,9 @@ TEST(RotationSpline, DerivativesAtKnotsAndEndsFromBothSides) {
   e_w.print();
   e_n.print();
   e_a.print();
-  EXPECT_LE(e_w.value, 40.0L);  // measured 26
-  EXPECT_LE(e_n.value, 40.0L);
-  EXPECT_LE(e_a.value, 40.0L);  // measured 25
+  EXPECT_LE(e_w.value, 64.0L);  // measured 26 (g++), 27 (clang++)
+  EXPECT_LE(e_n.value, 64.0L);  // 30, 24
+  EXPECT_LE(e_a.value, 64.0L);  // 25, 43
 }
 
 // Jumps of ω_b and ω̇_b at the interior knots: the left limit (segment i − 1 at τ = Δ) against
@@ -248,15 +257,15 @@ TEST(RotationSpline, RateAndAccelerationContinuousAtKnots) {
     const auto [S, A] = scales(b.spline());
     for (std::size_t i = 1; i + 1 < k.times.size(); ++i) {
       const auto [w, a] = left_limit(b.spline(), i);
-      j_w.add((w - b.spline().angular_velocity_body(k.times[i])).cwiseAbs().maxCoeff() / (S * kEpsD));
-      j_a.add((a - b.spline().angular_acceleration_body(k.times[i])).cwiseAbs().maxCoeff() / (A * kEpsD));
+      j_w.add(max_abs((w - b.spline().angular_velocity_body(k.times[i]))) / (S * kEpsD));
+      j_a.add(max_abs((a - b.spline().angular_acceleration_body(k.times[i]))) / (A * kEpsD));
     }
   }
   j_w.print();
   j_a.print();
   std::printf("[ sweeps    ] most ω̇ iterations over 3000 splines: %d\n", max_sweeps);
-  EXPECT_LE(j_w.value, 24.0L);  // measured 13.3
-  EXPECT_LE(j_a.value, 16.0L);  // measured 10.0
+  EXPECT_LE(j_w.value, 24.0L);  // measured 13.3 (g++), 10.2 (clang++)
+  EXPECT_LE(j_a.value, 16.0L);  // 10.0, 11.3
 }
 
 // --- end conditions ------------------------------------------------------------------------
@@ -269,8 +278,8 @@ TEST(RotationSpline, NaturalEndsHaveZeroAcceleration) {
     const auto k = test::random_keyframes<double>(rng, 2 + static_cast<std::size_t>(c % 9), 2.5);
     const Built<double> b(k);
     const auto [S, A] = scales(b.spline());
-    e.add(b.spline().angular_acceleration_body(k.times.front()).cwiseAbs().maxCoeff() / (A * kEpsD));
-    e.add(b.spline().angular_acceleration_body(k.times.back()).cwiseAbs().maxCoeff() / (A * kEpsD));
+    e.add(max_abs(b.spline().angular_acceleration_body(k.times.front())) / (A * kEpsD));
+    e.add(max_abs(b.spline().angular_acceleration_body(k.times.back())) / (A * kEpsD));
   }
   e.print();
   EXPECT_LE(e.value, 16.0L);  // the stop of the iteration, as for the jumps
@@ -287,7 +296,7 @@ TEST(RotationSpline, GivenEndRatesAreMet) {
     ASSERT_EQ(b.fit.status, RotationSplineStatus::ok);
     EXPECT_EQ(b.spline().angular_velocity_body(k.times.front()), w0);  // θ = 0: J_r = I exactly
     const auto [S, A] = scales(b.spline());
-    e.add((b.spline().angular_velocity_body(k.times.back()) - w1).cwiseAbs().maxCoeff() / (S * kEpsD));
+    e.add(max_abs((b.spline().angular_velocity_body(k.times.back()) - w1)) / (S * kEpsD));
   }
   e.print();
   EXPECT_LE(e.value, 24.0L);  // J_r(φ) J_r⁻¹(φ) ω and θ̇ at τ = Δ, as the jumps (measured 8.0)
@@ -306,8 +315,8 @@ TEST(RotationSpline, TwoKeysTurnAtConstantRate) {
     const double dt = k.times[1] - k.times[0];
     const double t = k.times[0] + dt * (c % 17) / 16.0;
     const auto [S, A] = scales(b.spline());
-    e_w.add((b.spline().angular_velocity_body(t) - phi / dt).cwiseAbs().maxCoeff() / (S * kEpsD));
-    e_w.add(b.spline().angular_acceleration_body(t).cwiseAbs().maxCoeff() / (A * kEpsD));
+    e_w.add(max_abs((b.spline().angular_velocity_body(t) - phi / dt)) / (S * kEpsD));
+    e_w.add(max_abs(b.spline().angular_acceleration_body(t)) / (A * kEpsD));
     e_q.add(test::sign_free_diff(b.spline().attitude(t), slerp(b.knots[0].attitude, b.knots[1].attitude,
                                                                 (t - k.times[0]) / dt)) / kEpsD);
   }
@@ -355,8 +364,8 @@ TEST(RotationSpline, NearHalfTurnSegments) {
       const auto [S, A] = scales(b.spline());
       for (std::size_t i = 1; i + 1 < k.times.size(); ++i) {
         const auto [w, a] = left_limit(b.spline(), i);
-        j_w.add((w - b.spline().angular_velocity_body(k.times[i])).cwiseAbs().maxCoeff() / (S * kEpsD));
-        j_a.add((a - b.spline().angular_acceleration_body(k.times[i])).cwiseAbs().maxCoeff() / (A * kEpsD));
+        j_w.add(max_abs((w - b.spline().angular_velocity_body(k.times[i]))) / (S * kEpsD));
+        j_a.add(max_abs((a - b.spline().angular_acceleration_body(k.times[i]))) / (A * kEpsD));
       }
       EXPECT_EQ(b.spline().attitude(k.times[3]), b.knots[3].attitude);
     }
@@ -464,7 +473,7 @@ TEST(RotationSpline, NeitherConstructionNorEvaluationAllocates) {
 TEST(RotationSpline, FloatIsContinuousToItsOwnRounding) {
   SCOPED_TRACE(seed_trace());
   auto rng = make_rng();
-  const LD eps_f = std::numeric_limits<float>::epsilon();
+  const LD eps_f = static_cast<LD>(std::numeric_limits<float>::epsilon());
   MaxErrorInEps j_w{"float: jump of ω_b (float eps·S)"}, j_a{"float: jump of ω̇_b (float eps·A)"};
   for (int c = 0; c < 500; ++c) {
     const auto k = test::random_keyframes<float>(rng, 6, 2.0);
@@ -473,16 +482,16 @@ TEST(RotationSpline, FloatIsContinuousToItsOwnRounding) {
     const auto [S, A] = scales(b.spline());
     for (std::size_t i = 1; i + 1 < k.times.size(); ++i) {
       const auto [w, a] = left_limit(b.spline(), i);
-      j_w.add(static_cast<LD>((w - b.spline().angular_velocity_body(k.times[i])).cwiseAbs().maxCoeff()) / (S * eps_f));
-      j_a.add(static_cast<LD>((a - b.spline().angular_acceleration_body(k.times[i])).cwiseAbs().maxCoeff()) /
+      j_w.add(static_cast<LD>(max_abs((w - b.spline().angular_velocity_body(k.times[i])))) / (S * eps_f));
+      j_a.add(static_cast<LD>(max_abs((a - b.spline().angular_acceleration_body(k.times[i])))) /
               (A * eps_f));
       EXPECT_EQ(b.spline().attitude(k.times[i]), b.knots[i].attitude);
     }
   }
   j_w.print();
   j_a.print();
-  EXPECT_LE(j_w.value, 8.0L);
-  EXPECT_LE(j_a.value, 16.0L);
+  EXPECT_LE(j_w.value, 24.0L);  // as the double jumps: θ̇'s terms (measured 6.4, 8.2)
+  EXPECT_LE(j_a.value, 16.0L);  // 8.6, 7.3
 }
 
 }  // namespace

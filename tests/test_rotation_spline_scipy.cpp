@@ -30,10 +30,16 @@
 namespace hamilton {
 namespace {
 
+/// The largest |component| of a vector (or vector expression), as a long double.
+template <class V>
+long double max_abs(const V& v) {
+  return static_cast<long double>(v.cwiseAbs().maxCoeff());
+}
+
 #include "data/scipy_rotation_spline_reference.inc"
 
 using LD = long double;
-constexpr LD kEps = std::numeric_limits<double>::epsilon();
+constexpr LD kEps = static_cast<LD>(std::numeric_limits<double>::epsilon());
 
 struct Compared {
   LD attitude = 0, rate = 0, acceleration = 0;  // max over the evaluation times, in ε, ε·S, ε·A
@@ -64,8 +70,8 @@ Compared compare(const ScipyCase& c, const double (*ref)[10], RotationSplineEnds
     const Vector3<double> w_ref(ref[j][4], ref[j][5], ref[j][6]), a_ref(ref[j][7], ref[j][8], ref[j][9]);
     const RotationSplineState<double> s = fit.spline.evaluate(t);
     r.attitude = std::max(r.attitude, test::sign_free_diff(s.attitude, q_ref) / kEps);
-    r.rate = std::max(r.rate, static_cast<LD>((s.omega_b - w_ref).cwiseAbs().maxCoeff()) / (S * kEps));
-    r.acceleration = std::max(r.acceleration, static_cast<LD>((s.alpha_b - a_ref).cwiseAbs().maxCoeff()) / (A * kEps));
+    r.rate = std::max(r.rate, static_cast<LD>(max_abs((s.omega_b - w_ref))) / (S * kEps));
+    r.acceleration = std::max(r.acceleration, static_cast<LD>(max_abs((s.alpha_b - a_ref))) / (A * kEps));
   }
   return r;
 }

@@ -23,12 +23,18 @@
 namespace hamilton {
 namespace {
 
+/// The largest |component| of a vector (or vector expression), as a long double.
+template <class V>
+long double max_abs(const V& v) {
+  return static_cast<long double>(v.cwiseAbs().maxCoeff());
+}
+
 using LD = long double;
 using V3L = Eigen::Matrix<LD, 3, 1>;
 using test::make_rng;
 using test::MaxErrorInEps;
 using test::seed_trace;
-constexpr LD kEpsD = std::numeric_limits<double>::epsilon();
+constexpr LD kEpsD = static_cast<LD>(std::numeric_limits<double>::epsilon());
 
 /// A piecewise squad through keyframes with the unequal-spacing control points; the first and
 /// last keys use s = q (their tangent is then the segment's own rotation vector per unit u).
@@ -147,8 +153,8 @@ TEST(Squad, UnequalSpacingIsC1InTime) {
             [&](LD d) { return V3L(to_rotation_vector(qi.conjugate() * path.at(seg, ti + d))); }, side, h);
       };
       const V3L left = side_rate(p, -1), right = side_rate(p, 1);
-      jump.add((left - right).cwiseAbs().maxCoeff() / (S * kEpsD));
-      tangent.add((right - p.omega[i]).cwiseAbs().maxCoeff() / (S * kEpsD));
+      jump.add(max_abs((left - right)) / (S * kEpsD));
+      tangent.add(max_abs((right - p.omega[i])) / (S * kEpsD));
       worst_shoemake = std::max(worst_shoemake, (side_rate(shoemake, -1) - side_rate(shoemake, 1)).norm() / S);
     }
     // Each case has some unequal spacing (dt in [0.25, 1]): Shoemake's points must show it.
@@ -181,7 +187,7 @@ TEST(Squad, TangentIsExactForQuadraticAngle) {
     const SquadControlPoints<double> s = squad_control_points(q(t0), q(t1), q(t2), static_cast<double>(t1 - t0),
                                                               static_cast<double>(t2 - t1));
     const LD S = std::max(std::fabs(psi(t1) - psi(t0)) / (t1 - t0), std::fabs(psi(t2) - psi(t1)) / (t2 - t1)) + 1e-3L;
-    e.add((s.omega_b.cast<LD>() - n * (a + 2 * b * t1)).cwiseAbs().maxCoeff() / (S * kEpsD));
+    e.add(max_abs((s.omega_b.cast<LD>() - n * (a + 2 * b * t1))) / (S * kEpsD));
   }
   e.print();
   EXPECT_LE(e.value, 16.0L);  // measured 7.7: the keys are rounded to double, their Logs carry a few ε/Δ each
