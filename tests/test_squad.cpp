@@ -20,6 +20,10 @@
 #include "spline_support.hpp"
 #include "test_support.hpp"
 
+#if defined(HAMILTON_HAVE_CERES_JET)
+#include <ceres/jet.h>
+#endif
+
 namespace hamilton {
 namespace {
 
@@ -169,6 +173,50 @@ TEST(Squad, UnequalSpacingIsC1InTime) {
   EXPECT_GT(shoemake_jump, 1e-4L);  // the check sees a discontinuity when there is one
   EXPECT_LT(outside, keys / 100);    // the range excludes only extreme cases (Δ ratio near 10 at a fast key)
 }
+
+#if defined(HAMILTON_HAVE_CERES_JET)
+// The same continuity without differences: squad through ceres::Jet gives dq/du exactly (to
+// rounding), so the body rate ω = 2 vec(q* q̇) from each side of every key, divided by the
+// segment's Δ, is compared in plain ε·S. Steps up to 2 rad, spacing ratios up to 10 (keys outside
+// the C¹ range are counted and skipped). Bound 32: each side's rate is (L + 2 Log(q* s))/Δ, whose
+// terms reach 2S and whose offsets (up to a half turn) pass through Exp and Log, a few ε each.
+TEST(Squad, UnequalSpacingIsC1InTimeByAutodiff) {
+  using J = ceres::Jet<double, 1>;
+  SCOPED_TRACE(seed_trace());
+  auto rng = make_rng();
+  MaxErrorInEps jump{"ω_b jump at keys by ceres::Jet (eps·S)"}, tangent{"ω_b at keys − ω by ceres::Jet (eps·S)"};
+  int keys = 0, outside = 0;
+  for (int c = 0; c < 3000; ++c) {
+    const auto k = test::random_keyframes<double>(rng, 5, 2.0, 0.2, 2.0);
+    const SquadPath<double> p(k.times, k.keys);
+    double S = 1e-3;
+    for (std::size_t i = 0; i + 1 < p.keys.size(); ++i)
+      S = std::max(S, to_rotation_vector(p.keys[i].conjugate() * p.keys[i + 1]).norm() / (p.times[i + 1] - p.times[i]));
+    const auto lift = [](const Quaternion<double>& q) { return Quaternion<J>(J(q.w()), J(q.x()), J(q.y()), J(q.z())); };
+    // Body rate at u (segment i) per second: 2 vec(q* dq/du) / Δᵢ.
+    const auto rate = [&](std::size_t i, double u) {
+      const Quaternion<J> q = squad(lift(p.keys[i]), lift(p.after[i]), lift(p.before[i + 1]), lift(p.keys[i + 1]), J(u, 0));
+      const Quaternion<double> value(q.w().a, q.x().a, q.y().a, q.z().a), dq(q.w().v(0), q.x().v(0), q.y().v(0), q.z().v(0));
+      return Vector3<double>(2.0 * (value.conjugate() * dq).vec() / (p.times[i + 1] - p.times[i]));
+    };
+    for (std::size_t i = 1; i + 1 < p.keys.size(); ++i) {
+      ++keys;
+      if (!p.continuous[i]) {
+        ++outside;
+        continue;
+      }
+      const Vector3<double> left = rate(i - 1, 1.0), right = rate(i, 0.0);
+      jump.add(max_abs(left - right) / (static_cast<LD>(S) * kEpsD));
+      tangent.add(max_abs(right - p.omega[i]) / (static_cast<LD>(S) * kEpsD));
+    }
+  }
+  jump.print();
+  tangent.print();
+  std::printf("[ squad     ] keys outside the C¹ range (steps ≤ 2 rad, spacing ratio ≤ 10): %d of %d\n", outside, keys);
+  EXPECT_LE(jump.value, 32.0L);     // measured 17.6
+  EXPECT_LE(tangent.value, 32.0L);  // measured 13.2
+}
+#endif
 
 // For a rotation about a fixed axis with angle ψ(t) = ψ₀ + ψ₁t + ψ₂t², the three-point tangent
 // is exact: ωᵢ = ψ′(tᵢ) n̂.
