@@ -25,6 +25,10 @@
 #include "spline_support.hpp"
 #include "test_support.hpp"
 
+#if defined(HAMILTON_HAVE_CERES_JET)
+#include <ceres/jet.h>
+#endif
+
 namespace hamilton {
 namespace {
 
@@ -200,6 +204,58 @@ TEST(RotationSpline, DerivativesMatchLongDoubleDifferences) {
   EXPECT_LE(f_w.value, 8.0L);   // the formulas themselves: the difference's own error (5.7, 6.8)
   EXPECT_LE(f_a.value, 8.0L);   // 3.0, 2.5
 }
+
+#if defined(HAMILTON_HAVE_CERES_JET)
+// The analytic ω_b and ω̇_b against exact derivatives: the double spline's knots lifted to
+// ceres::Jet and evaluated at t + δ (dt/dδ = 1), so ω_b = 2 vec(q* dq/dt) and ω̇_b = d/dt of the
+// Jet rate come out to rounding, with no difference step. Knots and ends included (the Jet sees
+// the segment the time falls in). Both sides evaluate the same cubic, so θ̇'s rounding (the 24 ε·S
+// budget of the continuity test) largely cancels; what is left is J_r's and Exp's rounding and
+// the Jet's chain rule through them: bound 12 ε·S and 12 ε·A.
+TEST(RotationSpline, DerivativesMatchAutodiff) {
+  using J = ceres::Jet<double, 1>;
+  SCOPED_TRACE(seed_trace());
+  auto rng = make_rng();
+  std::uniform_int_distribution<int> count(2, 10);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  MaxErrorInEps e_w{"ω_b vs ceres::Jet d/dt of the attitude (eps·S)"};
+  MaxErrorInEps e_a{"ω̇_b vs ceres::Jet d/dt of ω_b (eps·A)"};
+  const auto lift = [](const Vector3<double>& v) { return Vector3<J>(J(v.x()), J(v.y()), J(v.z())); };
+  for (int c = 0; c < 1000; ++c) {
+    const auto k = test::random_keyframes<double>(rng, static_cast<std::size_t>(count(rng)), 2.5);
+    const Built<double> b(k);
+    std::vector<RotationSplineKnot<J>> jk(b.knots.size());
+    for (std::size_t i = 0; i < jk.size(); ++i) {
+      const RotationSplineKnot<double>& d = b.knots[i];
+      jk[i].time = J(d.time);
+      jk[i].attitude = Quaternion<J>(J(d.attitude.w()), J(d.attitude.x()), J(d.attitude.y()), J(d.attitude.z()));
+      jk[i].omega_b = lift(d.omega_b);
+      jk[i].phi = lift(d.phi);
+      jk[i].a = lift(d.a);
+      jk[i].b = lift(d.b);
+    }
+    const RotationSpline<J> js(jk.data(), jk.size());
+    const auto [S, A] = scales(b.spline());
+    std::vector<double> times(k.times);
+    for (int j = 0; j < 10; ++j) times.push_back(k.times.front() + (k.times.back() - k.times.front()) * u(rng));
+    for (const double t : times) {
+      if (t == k.times.back()) continue;  // the last key is returned as stored: a constant, no derivative
+      const J tj(t, 0);
+      const Quaternion<J> q = js.attitude(tj);
+      const Quaternion<double> qv(q.w().a, q.x().a, q.y().a, q.z().a), dq(q.w().v(0), q.x().v(0), q.y().v(0), q.z().v(0));
+      const Vector3<double> w_ad = 2.0 * (qv.conjugate() * dq).vec();
+      const Vector3<J> wj = js.angular_velocity_body(tj);
+      const Vector3<double> a_ad(wj.x().v(0), wj.y().v(0), wj.z().v(0));
+      e_w.add(max_abs(b.spline().angular_velocity_body(t) - w_ad) / (S * kEpsD));
+      e_a.add(max_abs(b.spline().angular_acceleration_body(t) - a_ad) / (A * kEpsD));
+    }
+  }
+  e_w.print();
+  e_a.print();
+  EXPECT_LE(e_w.value, 12.0L);  // measured 4.8 (g++ 12), 3.7 (clang++ 14)
+  EXPECT_LE(e_a.value, 12.0L);  // 1.7, 1.5
+}
+#endif
 
 // At the knots and ends, one-sided differences (6th order, h = 3e-3/S and 2e-3/S, again the
 // steps of least error) from each side against the analytic value at the knot: both sides agree
