@@ -9,14 +9,11 @@
 // block-tridiagonal system, for k = 1..n−2,
 //   (2/Δₖ₋₁) J_r(φₖ₋₁) ωₖ₋₁ + 4(1/Δₖ₋₁ + 1/Δₖ) ωₖ + (2/Δₖ) J_r⁻¹(φₖ) ωₖ₊₁
 //       = 6(φₖ₋₁/Δₖ₋₁² + φₖ/Δₖ²) − d/dt[J_r] θ̇ |end of segment k−1
-// whose right side depends on the rates (through ωₖ only): solved by Newton's method, whose
-// Jacobian is block tridiagonal too (block Thomas each sweep; 4–6 sweeps), to a change below 16ε
-// of the largest rate. SciPy iterates the right side as a fixed point instead, which converges
-// linearly and slowly for large steps (contraction ≈ 0.6 seen at 2.5 rad). This is SciPy's RotationSpline construction
-// (scipy/spatial/transform/_rotation_spline.py, after "Smooth attitude interpolation", N.
-// Mayorov 2019); SciPy's end rates are φ₀/Δ₀ and φₙ₋₂/Δₙ₋₂ (given_rates reproduces them) and it
-// stops at 1e-9 relative or 10 iterations. Ends here: natural (ω̇_b = 0 at t₀ and tₙ₋₁) or given
-// body rates.
+// whose right side depends on ωₖ alone: solved by Newton's method (its Jacobian is block
+// tridiagonal too: one block Thomas solve a sweep) to a change below 16ε of the largest rate.
+// The construction is SciPy's RotationSpline (after the note "Smooth attitude interpolation" its
+// documentation cites), which iterates that term as a fixed point instead; ends here: natural (ω̇_b = 0 at t₀ and
+// tₙ₋₁) or given body rates (SciPy's are φ₀/Δ₀ and φₙ₋₂/Δₙ₋₂). Comparison: docs/trajectories.md.
 //
 // Signs: q and −q are one rotation. Keys are normalised and each is replaced by its negative
 // when its dot product with the previous (resolved) key is negative, so every segment takes the
@@ -47,8 +44,8 @@ namespace hamilton {
 /// What make_rotation_spline found, in the order checked.
 enum class RotationSplineStatus {
   ok,                    ///< built, C² to rounding
-  too_few_keyframes,     ///< n < 2; the spline is empty (evaluates to NaN)
-  size_mismatch,         ///< times and keys differ in count (std::vector form); empty
+  size_mismatch,         ///< times and keys differ in count (std::vector form); the spline is empty (evaluates to NaN)
+  too_few_keyframes,     ///< n < 2 (or null times or keys); empty
   storage_too_small,     ///< fewer than n knots of storage; empty
   non_finite,            ///< a NaN/Inf time, key component or given end rate; empty
   zero_quaternion,       ///< a key with zero (or under/overflowing) norm; empty
