@@ -100,7 +100,7 @@ TEST(Squad, EndPointsAndUnitNorm) {
   e1.print();
   en.print();
   EXPECT_LE(e1.value, 4.0L);  // slerp(q0, q1, 1): a few ε (interpolation.hpp), then exact outer slerp at h = 0
-  EXPECT_LE(en.value, 6.0L);  // three slerps, each unit to ≤ 1.5 ε beyond its inputs
+  EXPECT_LE(en.value, 12.0L);  // the control points' and three slerps' norm errors add, a few ε each (the fuzz target found 8.6 in float)
 }
 
 TEST(Squad, EqualSpacingGivesShoemakesControlPoint) {

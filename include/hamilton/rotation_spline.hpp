@@ -28,6 +28,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -105,14 +106,14 @@ class RotationSpline {
   /// @return the knots (nullptr when empty)
   [[nodiscard]] const RotationSplineKnot<T>* knots() const noexcept { return knots_; }
 
-  /// q_nb(t); exactly the resolved key qᵢ at t = tᵢ.
+  /// q_nb(t); at t = tᵢ the resolved key qᵢ as stored, bit for bit (float, double, long double;
+  /// other scalars such as ceres::Jet keep the formula, whose value is qᵢ to rounding and whose
+  /// derivative is the rate there).
   /// @param t the time (s), clamped to [t₀, tₙ₋₁]
   /// @return the unit attitude
   [[nodiscard]] Quaternion<T> attitude(const T& t) const noexcept {
     if (n_ < 2) return detail::nan_quaternion<T>();
-    const Local l = locate(t);
-    if (l.at_end) return knots_[n_ - 1].attitude;
-    return knots_[l.i].attitude * from_rotation_vector(theta(l));
+    return attitude_at(locate(t));
   }
 
   /// ω_b(t) = J_r(θ) θ̇, the body-frame rate (q̇ = ½ q ⊗ ω_b), rad/s.
@@ -150,8 +151,7 @@ class RotationSpline {
     const Local l = locate(t);
     const Vector3<T> th = theta(l), thd = theta_dot(l);
     const Matrix3<T> jr = right_jacobian(th);
-    const Quaternion<T> q = l.at_end ? knots_[n_ - 1].attitude : knots_[l.i].attitude * from_rotation_vector(th);
-    return {q, jr * thd, jr * theta_ddot(l) + detail::right_jacobian_rate_times(th, thd)};
+    return {attitude_at(l), jr * thd, jr * theta_ddot(l) + detail::right_jacobian_rate_times(th, thd)};
   }
 
  private:
@@ -184,6 +184,14 @@ class RotationSpline {
     }
     return {lo, t - knots_[lo].time, at_end};
   }
+  Quaternion<T> attitude_at(const Local& l) const noexcept {
+    if constexpr (std::is_floating_point_v<T>) {
+      // The keys as stored (q ⊗ Exp(0) may turn a −0 component into +0); one predictable test.
+      if (l.at_end) return knots_[n_ - 1].attitude;
+      if (l.tau == T(0)) return knots_[l.i].attitude;
+    }
+    return knots_[l.i].attitude * from_rotation_vector(theta(l));
+  }
   Vector3<T> theta(const Local& l) const noexcept {
     const RotationSplineKnot<T>& k = knots_[l.i];
     return ((k.a * l.tau + k.b) * l.tau + k.omega_b) * l.tau;
@@ -199,9 +207,7 @@ class RotationSpline {
   RotationSplineState<T> evaluate_rate(const T& t) const noexcept {
     if (n_ < 2) return {detail::nan_quaternion<T>(), nan_vector(), nan_vector()};
     const Local l = locate(t);
-    const Vector3<T> th = theta(l);
-    const Quaternion<T> q = l.at_end ? knots_[n_ - 1].attitude : knots_[l.i].attitude * from_rotation_vector(th);
-    return {q, right_jacobian(th) * theta_dot(l), Vector3<T>::Zero()};
+    return {attitude_at(l), right_jacobian(theta(l)) * theta_dot(l), Vector3<T>::Zero()};
   }
 
   const RotationSplineKnot<T>* knots_ = nullptr;

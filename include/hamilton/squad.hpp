@@ -42,7 +42,9 @@ namespace hamilton {
 namespace detail {
 
 /// a ⊗ (a* ⊗ b)^u along the great circle of the signs given (no shortest-path flip): the
-/// library's slerp for a·b ≥ 0, the textbook formula on the long arc otherwise.
+/// library's slerp for a·b ≥ 0, the textbook formula on the long arc otherwise. b = −a exactly
+/// (the same rotation; no circle is defined, reachable only through a half-turn segment) takes
+/// slerp's short path, which stays at a.
 template <class T>
 [[nodiscard]] inline Quaternion<T> slerp_as_given(const Quaternion<T>& a, const Quaternion<T>& b, const T& u) noexcept {
   using std::atan2;
@@ -51,8 +53,11 @@ template <class T>
   using std::sqrt;
   const T d = a.dot(b);
   if (!(d < T(0))) return slerp(a, b, u);  // no flip happens there (NaN too: propagates)
-  const Quaternion<T> v = b - a * d;       // sin θ ê, θ = atan2(|v|, d) ∈ (π/2, π]
-  const T nv = sqrt(v.squared_norm());
+  Quaternion<T> v = b - a * d;             // sin θ ê, θ = atan2(|v|, d) ∈ (π/2, π]
+  v = v - a * a.dot(v);                    // again: near b = −a, one pass leaves v ε/|v| off a's normal
+  const T nv2 = v.squared_norm();
+  if (!(nv2 > T(0))) return slerp(a, b, u);
+  const T nv = sqrt(nv2);
   const T theta = atan2(nv, d);
   return a * cos(u * theta) + v * (sin(u * theta) / nv);
 }
