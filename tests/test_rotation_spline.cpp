@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <limits>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -121,6 +122,8 @@ LD err(const Vector3<double>& got, const V3L& ref, LD scale) {
 }
 
 // --- interpolation ---------------------------------------------------------------------------
+
+static_assert(std::is_trivially_copyable_v<RotationSpline<double>>, "a view: copies share the knots");
 
 TEST(RotationSpline, InterpolatesEveryKeyExactlyWithResolvedSigns) {
   SCOPED_TRACE(seed_trace());
