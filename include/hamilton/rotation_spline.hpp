@@ -69,8 +69,8 @@ struct RotationSplineKnot {
   Quaternion<T> attitude;  ///< qᵢ, normalised, sign resolved (short way from qᵢ₋₁)
   Vector3<T> omega_b = Vector3<T>::Zero();  ///< ωᵢ, the body rate at tᵢ (rad/s)
   Vector3<T> phi = Vector3<T>::Zero();      ///< φᵢ = Log(qᵢ* ⊗ qᵢ₊₁) (rad)
-  Vector3<T> a = Vector3<T>::Zero();        ///< θ(τ) = ((aτ + b)τ + ωᵢ)τ
-  Vector3<T> b = Vector3<T>::Zero();
+  Vector3<T> a = Vector3<T>::Zero();        ///< the cubic coefficient: θ(τ) = ((aτ + b)τ + ωᵢ)τ
+  Vector3<T> b = Vector3<T>::Zero();        ///< the quadratic coefficient
   Matrix3<T> work = Matrix3<T>::Zero();     ///< the construction's solver workspace
 };
 
