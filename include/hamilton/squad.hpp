@@ -15,12 +15,13 @@
 //   ωᵢ = (Δᵢ₋ v⁺ + Δᵢ₊ v⁻)/(Δᵢ₋ + Δᵢ₊),   v⁺ = Lᵢ⁺/Δᵢ₊,   v⁻ = −Lᵢ⁻/Δᵢ₋
 //   sᵢ⁺ = qᵢ ⊗ Exp((Δᵢ₊ ωᵢ − Lᵢ⁺)/2)      (s0 of the segment after qᵢ)
 //   sᵢ⁻ = qᵢ ⊗ Exp(−(Δᵢ₋ ωᵢ + Lᵢ⁻)/2)     (s1 of the segment before qᵢ)
-// For Δᵢ₋ = Δᵢ₊ both equal Shoemake's sᵢ. (Published non-uniform variants disagree: some scale
-// Shoemake's two logarithms by 2Δ/(Δ₋ + Δ₊), which keeps the tangent direction but not the rate;
-// this one is C¹ in time by construction, tests/test_squad.cpp checks it numerically.)
+// For Δᵢ₋ = Δᵢ₊ both equal Shoemake's sᵢ. (Non-uniform variants in the literature weight the two
+// logarithms differently; this one follows from squad's end derivatives, is C¹ in time by
+// construction, and tests/test_squad.cpp checks that numerically and with exact derivatives.)
 //
 // Signs: q and −q are one rotation. The control-point helpers use only rotation vectors of
-// relative rotations (sign-free, shortest path, |L| ≤ π) and return sᵢ on qᵢ's side of S³. squad
+// relative rotations (sign-free, shortest path, |L| ≤ π) and return sᵢ on qᵢ's side of S³ (while
+// the offset from qᵢ is below a half turn: always for Shoemake's points). squad
 // takes q0's sign: when q0·q1 < 0 it uses −q1 and −s1 (s1 lies on q1's side), so the path is the
 // short one whatever the keys' signs; the inner slerps then follow the great circles as given.
 
