@@ -160,6 +160,25 @@ TYPED_TEST(LoopStepTest, ExponentialStepIsTheClosedForm) {
   EXPECT_LE(worst_large, 1.0L);
 }
 
+// update_increment is coning_one_plus_previous followed by the exponential step, bit for bit
+// (the loop writes the formula out for inlining): compared with update_rate(φ, 1), whose step
+// is from_rotation_vector(1 · φ) = from_rotation_vector(φ), under the same renormalisation policy.
+TYPED_TEST(LoopStepTest, OnePlusPreviousIsTheFreeFunctionBitForBit) {
+  using T = TypeParam;
+  SCOPED_TRACE(test::seed_trace());
+  auto rng = test::make_rng();
+  AttitudeLoop<T> with_increments(test::random_unit_quaternion<T>(rng));
+  AttitudeLoop<T> with_rotation_vectors(with_increments.attitude());
+  Vector3<T> previous = Vector3<T>::Zero();
+  for (int k = 0; k < 10000; ++k) {
+    const Vector3<T> d = test::random_unit_vector<T>(rng) * T(0.01) * T(k % 7);
+    with_increments.update_increment(d);
+    with_rotation_vectors.update_rate(coning_one_plus_previous(previous, d), T(1));
+    previous = d;
+    ASSERT_EQ(with_increments.attitude().coeffs(), with_rotation_vectors.attitude().coeffs()) << "step " << k;
+  }
+}
+
 // Huge steps, θ > π: still the closed form (the trigonometric path), and the same rotation as
 // Eigen's AngleAxis.
 TYPED_TEST(LoopStepTest, HugeStepIsTheClosedForm) {
