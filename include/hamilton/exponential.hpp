@@ -81,23 +81,14 @@ template <class A>
   return q.x() * q.x() + q.y() * q.y() + q.z() * q.z();
 }
 
-/// The slow branch of exp_half_angle_terms (θ² above the polynomial's limit).
-/// θ² ≤ max: the trigonometric form, with cos(θ/2) raised to +0 where it rounds negative for
-/// θ ≤ π (up to a rounding slack of 8ε on θ²: the computed θ² of a vector with |φ| ≤ π can
-/// exceed π², and T's rounded π exceeds π in float). θ² overflowing with finite components:
-/// θ from the vector scaled by a power of two. NaN or Inf components: NaN.
+/// The rare branch of exp_half_angle_terms: θ² overflowing with finite components (θ from the
+/// vector scaled by a power of two), or NaN/Inf components (NaN). Out of line on purpose.
 template <class T>
-[[nodiscard]] HalfAngleTerms<T> exp_half_angle_terms_large(const T& angle_sq, const T& x, const T& y, const T& z,
-                                                           const T& k) noexcept {
+[[nodiscard]] HalfAngleTerms<T> exp_half_angle_terms_overflow(const T& angle_sq, const T& x, const T& y, const T& z,
+                                                              const T& k) noexcept {
   using std::cos;
   using std::sin;
   using std::sqrt;
-  if (angle_sq <= largest_finite<T>()) {
-    HalfAngleTerms<T> h = half_angle_trig(angle_sq);
-    if (h.cos_half < T(0) && angle_sq <= pi<T>() * pi<T>() * (T(1) + T(8) * T(Eigen::NumTraits<T>::epsilon())))
-      h.cos_half = T(0);
-    return h;
-  }
   const T m = max_magnitude(T(0), x, y, z);
   if (!(m > T(0) && m <= largest_finite<T>())) return half_angle_trig(angle_sq);  // NaN/Inf: NaN
   const Rescale<T> r = rescale_by(m);
@@ -107,13 +98,22 @@ template <class T>
 }
 
 /// (cos(θ/2), sin(θ/2)/θ) for θ = k·|(x, y, z)|, θ² = angle_sq (k = 1: a rotation vector, k = 2:
-/// exp's vector part): detail::half_angle_terms with two range fixes on the slow branch, which
-/// the step angles of a fast loop never take: cos(θ/2) ≥ 0 for θ ≤ π, and θ² overflowing.
+/// exp's vector part): detail::half_angle_terms with two range fixes on the trigonometric
+/// branch, which the step angles of a fast loop never take: cos(θ/2) ≥ 0 for θ ≤ π (raised to
+/// +0 where it rounds negative, up to a rounding slack of 8ε on θ²: the computed θ² of a vector
+/// with |φ| ≤ π can exceed π², and T's rounded π exceeds π in float), and θ² overflowing. The
+/// polynomial and trigonometric branches are inline (uniformly random angles take the second
+/// 94 % of the time); only the overflow is a call.
 template <class T>
 [[nodiscard]] inline HalfAngleTerms<T> exp_half_angle_terms(const T& angle_sq, const T& x, const T& y, const T& z,
                                                             const T& k) noexcept {
   if (angle_sq <= T(HalfAngleSeriesLimit<T>::value)) return half_angle_series(angle_sq);
-  return exp_half_angle_terms_large(angle_sq, x, y, z, k);
+  if (!(angle_sq <= largest_finite<T>())) return exp_half_angle_terms_overflow(angle_sq, x, y, z, k);
+  HalfAngleTerms<T> h = half_angle_trig(angle_sq);
+  const bool rounds_negative =
+      h.cos_half < T(0) && angle_sq <= pi<T>() * pi<T>() * (T(1) + T(8) * T(Eigen::NumTraits<T>::epsilon()));
+  h.cos_half = rounds_negative ? T(0) : h.cos_half;
+  return h;
 }
 
 /// A quiet NaN made from the components, for any scalar: (w − w) + (x − x) + … is NaN
