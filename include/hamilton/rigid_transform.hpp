@@ -278,7 +278,21 @@ template <class A, class VectorDerived>
 [[nodiscard]] inline Vector3<typename A::Scalar> transform(const RigidTransformBase<A>& T,
                                                            const Eigen::MatrixBase<VectorDerived>& p) noexcept {
   static_assert(VectorDerived::SizeAtCompileTime == 3, "hamilton: transform takes a 3-vector point");
-  return rotate(T.rotation(), p) + T.translation();
+  using S = typename A::Scalar;
+  static_assert(std::is_same_v<S, typename VectorDerived::Scalar>, "hamilton: mixed scalar types; use cast<T>()");
+  detail::check_unit(T.rotation(), "transform");
+  // rotate()'s fast form with t added in the same scalar expressions (the same roundings as
+  // rotate(q, p) + t): built as one Vector3 from scalars, so no compiler splits it into a
+  // partial vector op fed by scalar stores (a store-forwarding stall per point at -march=native).
+  const auto& pv = p.eval();
+  const S* c = T.coeffs().data();  // w x y z, then t
+  const S w = c[0], rx = c[1], ry = c[2], rz = c[3];
+  const S vx = pv.coeff(0), vy = pv.coeff(1), vz = pv.coeff(2);
+  const S tx = S(2) * (ry * vz - rz * vy);
+  const S ty = S(2) * (rz * vx - rx * vz);
+  const S tz = S(2) * (rx * vy - ry * vx);
+  return Vector3<S>((vx + w * tx + (ry * tz - rz * ty)) + c[4], (vy + w * ty + (rz * tx - rx * tz)) + c[5],
+                    (vz + w * tz + (rx * ty - ry * tx)) + c[6]);
 }
 
 /// A direction (free vector: velocity, normal, axis) d_b in frame a: d_a = R(q) d_b, no translation.
