@@ -36,24 +36,34 @@ void counted_free(void* p) noexcept {
 }
 }  // namespace
 
+// What a failed throwing allocation does: std::bad_alloc, or abort when the tests are built
+// without exceptions (HAMILTON_TEST_NO_EXCEPTIONS).
+[[noreturn]] inline void allocation_failed() {
+#if defined(__cpp_exceptions)
+  throw std::bad_alloc();
+#else
+  std::abort();
+#endif
+}
+
 // Replacements of every global allocation function (C++17 [new.delete]).
 void* operator new(std::size_t n) {
   if (void* p = counted_alloc(n)) return p;
-  throw std::bad_alloc();
+  allocation_failed();
 }
 void* operator new[](std::size_t n) {
   if (void* p = counted_alloc(n)) return p;
-  throw std::bad_alloc();
+  allocation_failed();
 }
 void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n); }
 void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n); }
 void* operator new(std::size_t n, std::align_val_t al) {
   if (void* p = counted_aligned_alloc(n, al)) return p;
-  throw std::bad_alloc();
+  allocation_failed();
 }
 void* operator new[](std::size_t n, std::align_val_t al) {
   if (void* p = counted_aligned_alloc(n, al)) return p;
-  throw std::bad_alloc();
+  allocation_failed();
 }
 void* operator new(std::size_t n, std::align_val_t al, const std::nothrow_t&) noexcept {
   return counted_aligned_alloc(n, al);
