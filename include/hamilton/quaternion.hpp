@@ -650,6 +650,7 @@ inline constexpr bool kRejected = false;
 /// a vector by the sandwich q v q*, which is rotate(q, v). Using it is a compile error whose
 /// message names rotate (rotation.hpp) and Quaternion<T>::pure(v), instead of the ~140 lines of
 /// Eigen's scalar-product candidates.
+/// @return nothing: any use fails to compile.
 template <class A, class VectorDerived>
 auto operator*(const QuaternionBase<A>&, const Eigen::MatrixBase<VectorDerived>&) noexcept {  // auto: the message comes first
   static_assert(detail::kRejected<A, VectorDerived>,

@@ -263,6 +263,7 @@ Derived& RigidTransformBase<Derived>::operator*=(const RigidTransformBase<Other>
 
 /// `T * p` (Eigen's Isometry3 and Sophus' spelling) is not defined here: a compile error whose
 /// message names transform(T, p) and transform_points(T, points).
+/// @return nothing: any use fails to compile.
 template <class A, class MatrixDerived>
 auto operator*(const RigidTransformBase<A>&, const Eigen::MatrixBase<MatrixDerived>&) noexcept {  // auto: the message comes first
   static_assert(detail::kRejected<A, MatrixDerived>,
