@@ -35,6 +35,10 @@ if [[ ! -f "$out/libgtest.a" ]]; then
   aarch64-linux-gnu-ar rcs "$out/libgtest.a" "$out/gtest-all.o" "$out/gtest_main.o"
 fi
 
+# The tests' shared registration (tests/support/light_test_registration.cpp), compiled once.
+support="$out/light_test_registration.o"
+"${launcher[@]}" "$cxx" "${flags[@]}" -isystem "$gtest/include" -c "$HAMILTON_ROOT/tests/support/light_test_registration.cpp" -o "$support"
+
 # The NEON path must really be compiled in the default variant and out in the other.
 probe='#include "hamilton/quaternion.hpp"
 #if !defined(HAMILTON_SIMD_FLOAT)
@@ -59,7 +63,7 @@ for variant in simd no_simd; do
     bin="$out/$t-$variant"
     "${launcher[@]}" "$cxx" "${flags[@]}" "${extra[@]}" -isystem "$gtest/include" -c "$HAMILTON_ROOT/tests/$t.cpp" -o "$bin.o"
     # (the static link warns that GoogleTest's unused socket code calls getaddrinfo: kept in a log)
-    "$cxx" -static "$bin.o" "$out/libgtest.a" -pthread -o "$bin" 2>"$bin.link.log" || { cat "$bin.link.log"; exit 1; }
+    "$cxx" -static "$bin.o" "$support" "$out/libgtest.a" -pthread -o "$bin" 2>"$bin.link.log" || { cat "$bin.link.log"; exit 1; }
     echo "--- $t ($variant) under $qemu"
     if "$qemu" "$bin" --gtest_filter='-*long_double*:*LongDouble*' --gtest_brief=1 >"$bin.log" 2>&1; then
       passed=$((passed + 1))
