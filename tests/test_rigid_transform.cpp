@@ -236,6 +236,13 @@ TYPED_TEST(RigidTransformTyped, CheckedMatrixStatuses) {
   m = h;
   m.template topLeftCorner<3, 3>() *= huge;
   EXPECT_EQ(checked_from_homogeneous_matrix(m).status, S::scaled);
+  m.col(1) += T(0.1) * m.col(0);  // and a shear of the same huge matrix
+  EXPECT_EQ(checked_from_homogeneous_matrix(m).status, S::sheared);
+  m = h;
+  // Columns whose squared lengths are finite but whose products overflow: the cosines still hold.
+  m.template topLeftCorner<3, 3>() *= std::pow(std::numeric_limits<T>::max(), T(0.3));
+  m.col(1) += T(0.1) * m.col(0);
+  EXPECT_EQ(checked_from_homogeneous_matrix(m).status, S::sheared);
   m = h;
   m(3, 0) = T(0.25);  // projective
   EXPECT_EQ(checked_from_homogeneous_matrix(m).status, S::bad_last_row);

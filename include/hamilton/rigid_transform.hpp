@@ -482,7 +482,8 @@ template <class T>
 /// from_homogeneous_matrix with the input checked, in this order: non-finite entries, last row
 /// (0 0 0 1) within tol, |det R| > tol, det R > 0, orthogonal columns (the cosine between any two
 /// within tol), unit columns (entry-wise on RᵀR − I within tol). Entries so large that det R or
-/// RᵀR overflow are still classified (reflection by the sign of det R, scaled or sheared). For ok the rotation is from_rotation_matrix(R) (canonical);
+/// RᵀR overflow are still classified (reflection by the sign of det R, scaled or sheared). For
+/// ok the rotation is from_rotation_matrix(R) (canonical);
 /// for sheared or scaled it is nearest_rotation_quaternion(R) (a repair the caller may accept or
 /// not) with the matrix's translation; otherwise all-NaN. The default tol (Eigen's
 /// dummy_precision: 1e-12 double, 1e-5 float) accepts any matrix built in T arithmetic from a
@@ -520,8 +521,8 @@ template <class MatrixDerived>
   Matrix3<S> rs = r;
   if (!(orth <= detail::largest_finite<S>())) detail::rescale_matrix(rs);
   const Matrix3<S> gs = rs.transpose() * rs;
-  const S off = std::max({abs(gs(0, 1)) / sqrt(gs(0, 0) * gs(1, 1)), abs(gs(0, 2)) / sqrt(gs(0, 0) * gs(2, 2)),
-                          abs(gs(1, 2)) / sqrt(gs(1, 1) * gs(2, 2))});
+  const S n0 = sqrt(gs(0, 0)), n1 = sqrt(gs(1, 1)), n2 = sqrt(gs(2, 2));  // column lengths (no product overflows)
+  const S off = std::max({abs(gs(0, 1)) / (n0 * n1), abs(gs(0, 2)) / (n0 * n2), abs(gs(1, 2)) / (n1 * n2)});
   if (!(off <= tol)) return {RigidTransform<S>(nearest_rotation_quaternion(r), t), RigidTransformStatus::sheared, orth, det};
   if (!(orth <= tol)) return {RigidTransform<S>(nearest_rotation_quaternion(r), t), RigidTransformStatus::scaled, orth, det};
   return {RigidTransform<S>(from_rotation_matrix(r), t), RigidTransformStatus::ok, orth, det};
